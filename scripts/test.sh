@@ -7,8 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# Nothing beyond the Rust toolchain is needed yet. The FMU tests will install libclang-dev
-# (for fmi-sys) and a Python venv with fmpy and friends here.
+# libclang-dev (for fmi-sys) and the Python venv with fmpy, mcap, libcosimpy, pythonfmu, dask.
+scripts/setup_test_env.sh
+export FLEXROTOR_TEST_PYTHON="$PWD/.venv-test/bin/python"
 
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
