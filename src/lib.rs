@@ -8,7 +8,8 @@
 //! by finite elements in time; [`loads`] carries blade loads to the hub; [`trim`] is the
 //! vehicle and its trim; [`stability`] holds the Floquet and multiblade-coordinate tools;
 //! [`log`] writes and reads MCAP run logs; [`case`] reads the TOML case files and holds the
-//! built-in cases; [`validation`] generates docs/validation.md.
+//! built-in cases; [`sweep`] runs design-space sweeps of trims and stability analyses;
+//! [`validation`] generates docs/validation.md.
 
 pub mod aero;
 pub mod beam;
@@ -19,6 +20,7 @@ pub mod log;
 pub mod response;
 pub mod section;
 pub mod stability;
+pub mod sweep;
 pub mod trim;
 pub mod units;
 pub mod validation;

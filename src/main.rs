@@ -32,6 +32,10 @@ enum Command {
     Fan(cli::modes::FanArgs),
     /// Coupled propulsive trim with the elastic blades: controls, power, response, loads.
     Trim(cli::trim::TrimArgs),
+    /// Design-space sweep: a trim and a stability analysis at every point, on all cores.
+    Sweep(cli::sweep::SweepArgs),
+    /// Plot a sweep's results: a heat map of one column over two others, or a line.
+    SweepPlot(cli::sweep::SweepPlotArgs),
 }
 
 fn main() -> ExitCode {
@@ -43,6 +47,8 @@ fn main() -> ExitCode {
         Command::Modes(args) => cli::modes::run_modes(&args),
         Command::Fan(args) => cli::modes::run_fan(&args),
         Command::Trim(args) => cli::trim::run(&args),
+        Command::Sweep(args) => cli::sweep::run(&args),
+        Command::SweepPlot(args) => cli::sweep::run_plot(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
