@@ -147,10 +147,7 @@ impl Table {
         let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()).peekable();
         let columns = match (columns, lines.peek()) {
             (Some(c), _) => c.to_vec(),
-            (None, Some((_, first))) => match serde_json::from_str(first) {
-                Ok(serde_json::Value::Object(object)) => object.keys().cloned().collect(),
-                _ => return Err("line 1: not a JSON object".into()),
-            },
+            (None, Some((_, first))) => json_keys(first).map_err(|e| format!("line 1: {e}"))?,
             (None, None) => Vec::new(),
         };
         let rows = lines.map(|(i, line)| Row::from_json(line, &columns).map_err(|m| format!("line {}: {m}", i + 1))).collect::<Result<_, _>>()?;
@@ -161,6 +158,25 @@ impl Table {
     pub fn column(&self, name: &str) -> Result<usize, String> {
         self.columns.iter().position(|c| c == name).ok_or_else(|| format!("no column `{name}` (columns: {})", self.columns.join(", ")))
     }
+}
+
+/// The keys of one JSON object in their order in the text.
+fn json_keys(text: &str) -> Result<Vec<String>, serde_json::Error> {
+    struct Keys;
+    impl<'de> serde::de::Visitor<'de> for Keys {
+        type Value = Vec<String>;
+        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+            f.write_str("a JSON object")
+        }
+        fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Vec<String>, A::Error> {
+            let mut keys = Vec::new();
+            while let Some((key, _)) = map.next_entry::<String, serde::de::IgnoredAny>()? {
+                keys.push(key);
+            }
+            Ok(keys)
+        }
+    }
+    serde::Deserializer::deserialize_map(&mut serde_json::Deserializer::from_str(text), Keys)
 }
 
 /// A results file open for appending rows, knowing the points it already holds.

@@ -1,0 +1,136 @@
+//! `flexrotor sweep` on local threads: one row per point, failed points as rows with their
+//! error, resuming from the rows already written, refusing another sweep's file, and the plot.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use flexrotor::sweep::{Cell, Row, Table};
+
+/// The four-point test sweep: two of its points (mu = 0.6) are beyond the trim's range.
+fn smoke() -> String {
+    format!("{}/cases/sweeps/smoke.toml", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("flexrotor-sweep-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn flexrotor(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_flexrotor")).args(args).output().unwrap()
+}
+
+fn sweep_into(out: &Path) -> String {
+    let done = flexrotor(&["sweep", &smoke(), "--out", out.to_str().unwrap(), "--jobs", "2"]);
+    let stderr = String::from_utf8_lossy(&done.stderr).to_string();
+    assert!(done.status.success(), "{stderr}");
+    stderr
+}
+
+fn by_point(table: &Table) -> Vec<Row> {
+    let mut rows = table.rows.clone();
+    rows.sort_by_key(|r| r.point());
+    rows
+}
+
+fn cell<'a>(table: &Table, row: &'a Row, column: &str) -> &'a Cell {
+    &row.0[table.column(column).unwrap()]
+}
+
+#[test]
+fn every_point_is_one_row_and_failed_points_keep_their_error() {
+    let dir = scratch("rows");
+    let out = dir.join("results.csv");
+    sweep_into(&out);
+    let table = Table::read(&out, None).unwrap();
+    let rows = by_point(&table);
+    assert_eq!(rows.iter().map(|r| r.point().unwrap()).collect::<Vec<_>>(), [0, 1, 2, 3]);
+    for row in &rows {
+        let mu = cell(&table, row, "flight.mu").as_f64().unwrap();
+        if mu > 0.5 {
+            assert_eq!(cell(&table, row, "status"), &Cell::Text("failed".into()));
+            let Cell::Text(error) = cell(&table, row, "error") else { panic!("{row:?}") };
+            assert!(error.contains("advance ratio 0.6"), "{error}");
+            assert_eq!(cell(&table, row, "power_main_kw"), &Cell::Empty);
+        } else {
+            assert_eq!(cell(&table, row, "status"), &Cell::Text("converged".into()), "{row:?}");
+            // The sweep sets the weight from C_T/sigma = 0.07; at mu = 0.1 the rotor's thrust
+            // carries it (the fuselage drag, 0.7 % of W, is nearly horizontal).
+            let thrust = cell(&table, row, "thrust_ct_sigma").as_f64().unwrap();
+            assert!((thrust / 0.07 - 1.0).abs() < 5e-3, "C_T/sigma at the trim {thrust}");
+            let lag = cell(&table, row, "lag1_decay_per_s").as_f64().unwrap();
+            let (ratio, hz) = (cell(&table, row, "lag1_damping_ratio").as_f64().unwrap(), cell(&table, row, "lag1_frequency_hz").as_f64().unwrap());
+            // decay = zeta |eta| Omega with |eta| = omega_d / sqrt(1 - zeta^2): the three
+            // columns of one Floquet exponent agree.
+            let omega_d = std::f64::consts::TAU * hz;
+            assert!((lag - ratio * omega_d / (1.0 - ratio * ratio).sqrt()).abs() < 1e-9 * lag.abs().max(1.0), "lag 1: {lag} 1/s, {ratio}, {hz} Hz");
+        }
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn an_interrupted_sweep_resumes_without_redoing_its_points() {
+    let dir = scratch("resume");
+    let out = dir.join("results.jsonl");
+    sweep_into(&out);
+    let full = Table::read(&out, None).unwrap();
+    // Keep two rows, one of them marked, as if the run had stopped after them.
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut kept: Vec<String> = text.lines().take(2).map(str::to_string).collect();
+    let mut marked = Row::from_json(&kept[0], &full.columns).unwrap();
+    *marked.0.last_mut().unwrap() = Cell::Text("MARK".into());
+    kept[0] = marked.to_json(&full.columns);
+    let marked = marked.point().unwrap();
+    std::fs::write(&out, kept.join("\n") + "\n").unwrap();
+
+    let stderr = sweep_into(&out);
+    assert!(stderr.contains("2 already in") && stderr.contains("2 to run"), "{stderr}");
+    let resumed = Table::read(&out, None).unwrap();
+    let (before, after) = (by_point(&full), by_point(&resumed));
+    assert_eq!(after.len(), 4, "every point once");
+    for (b, a) in before.iter().zip(&after) {
+        if a.point() == Some(marked) {
+            assert_eq!(a.0.last(), Some(&Cell::Text("MARK".into())), "the kept row is not recomputed");
+            assert_eq!(a.0[..a.0.len() - 1], b.0[..b.0.len() - 1]);
+        } else {
+            assert_eq!(a, b, "a recomputed point gives the same row");
+        }
+    }
+    let stderr = sweep_into(&out);
+    assert!(stderr.contains("4 already in") && stderr.contains("0 to run"), "{stderr}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn another_sweeps_file_and_parquet_are_refused() {
+    let dir = scratch("refuse");
+    let out = dir.join("other.csv");
+    std::fs::write(&out, "point,mu,status\n0,0.1,converged\n").unwrap();
+    let done = flexrotor(&["sweep", &smoke(), "--out", out.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert_eq!(done.status.code(), Some(2));
+    assert!(stderr.contains("other.csv") && stderr.contains("columns"), "{stderr}");
+    let done = flexrotor(&["sweep", &smoke(), "--out", dir.join("r.parquet").to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(!done.status.success() && stderr.contains("r.parquet") && stderr.contains(".csv or .jsonl"), "{stderr}");
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn the_heat_map_greys_out_failed_points() {
+    let dir = scratch("plot");
+    let out = dir.join("results.csv");
+    sweep_into(&out);
+    let svg = dir.join("lag.svg");
+    let done = flexrotor(&["sweep-plot", out.to_str().unwrap(), "--x", "ply_deg", "--y", "flight.mu", "--z", "lag1_damping_ratio", "--out", svg.to_str().unwrap()]);
+    assert!(done.status.success(), "{}", String::from_utf8_lossy(&done.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert_eq!(text.matches("fill=\"#BEBEBE\"").count(), 2, "one grey cell per failed point");
+    let done = flexrotor(&["sweep-plot", out.to_str().unwrap(), "--x", "ply_deg", "--z", "lag_damping", "--out", svg.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(!done.status.success() && stderr.contains("no column `lag_damping`"), "{stderr}");
+    let _ = std::fs::remove_dir_all(dir);
+}

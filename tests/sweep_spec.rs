@@ -1,0 +1,89 @@
+//! Sweep files: the points are the product of the parameters, every case field is reachable
+//! by its path, and bad input is refused with the file, the path and the value named.
+
+use std::path::Path;
+
+use flexrotor::case::SectionSpec;
+use flexrotor::sweep::{Cell, Sweep, point};
+
+fn sweep(text: &str) -> Result<Sweep, String> {
+    Sweep::from_toml(text, "test.toml", Path::new(".")).map_err(|e| e.to_string())
+}
+
+const HEAD: &str = "name = \"t\"\ncase = \"baseline\"\n[analysis]\nmodes = 4\ntime_elements = 4\n";
+
+#[test]
+fn points_are_the_product_of_the_parameters_with_the_last_fastest() {
+    let s = sweep(&format!(
+        "{HEAD}[[parameter]]\npath = \"blade.precone_deg\"\nvalues = [0.0, 1.0, 2.0]\n[[parameter]]\npath = \"flight.mu\"\nrange = {{ start = 0.1, stop = 0.3, count = 2 }}\n"
+    ))
+    .unwrap();
+    assert_eq!(s.len(), 6);
+    assert_eq!(s.inputs(0), vec![Cell::Number(0.0), Cell::Number(0.1)]);
+    assert_eq!(s.inputs(1), vec![Cell::Number(0.0), Cell::Number(0.3)]);
+    assert_eq!(s.inputs(5), vec![Cell::Number(2.0), Cell::Number(0.3)]);
+    let p = s.setup(3).unwrap();
+    assert_eq!(p.flight.mu, 0.3);
+    assert!((p.case.blade.precone - 1f64.to_radians()).abs() < 1e-15, "precone_deg = 1 at point 3, in radians inside");
+}
+
+#[test]
+fn a_template_puts_the_value_into_every_named_wall() {
+    let s = sweep(&format!(
+        "{HEAD}[[parameter]]\nname = \"ply_deg\"\npaths = [\"sections.spar.top\", \"sections.spar.bottom\"]\ntemplate = \"[0_3/({{}})_6/(45/-45)_2]_s\"\nvalues = [-15, 15]\n"
+    ))
+    .unwrap();
+    let case = s.setup(1).unwrap().case;
+    let SectionSpec::Box { top, bottom, right, .. } = &case.sections["spar"] else { panic!("the baseline spar is a box") };
+    assert_eq!(top, "[0_3/(15)_6/(45/-45)_2]_s");
+    assert_eq!(bottom, top);
+    assert_eq!(right, "[0_3/(15/-15)_3/(45/-45)_2]_s", "walls not named keep the base case's stacking");
+    // Point 1 edits the case, not the base: point 0 still has its own angle.
+    let SectionSpec::Box { top, .. } = &s.setup(0).unwrap().case.sections["spar"] else { unreachable!() };
+    assert_eq!(top, "[0_3/(-15)_6/(45/-45)_2]_s");
+}
+
+#[test]
+fn blade_loading_sets_the_weight_with_the_case_solidity() {
+    // W = C_T/sigma sigma rho pi R^2 (Omega R)^2 with the case's solidity N c / (pi R).
+    let s = sweep(&format!("{HEAD}[flight]\nct_sigma = 0.07\ndensity = 1.0\n")).unwrap();
+    let case = s.setup(0).unwrap().case;
+    let (r, omega) = (case.blade.radius, case.blade.omega);
+    let sigma = case.rotor.as_ref().unwrap().solidity(r);
+    let weight = case.vehicle.as_ref().unwrap().weight;
+    assert!((weight / (sigma * 1.0 * std::f64::consts::PI * r * r * (omega * r).powi(2)) - 0.07).abs() < 1e-12);
+}
+
+#[test]
+fn unknown_tables_keys_and_flight_fields_are_refused_naming_the_path() {
+    let bad = |param: &str| sweep(&format!("{HEAD}[[parameter]]\n{param}\n")).unwrap_err();
+    let e = bad("path = \"sections.spra.top\"\nvalues = [\"0\"]");
+    assert!(e.contains("test.toml") && e.contains("sections.spra.top") && e.contains("no table `sections.spra`"), "{e}");
+    let e = bad("path = \"flight.speed\"\nvalues = [1.0]");
+    assert!(e.contains("flight.speed") && e.contains("mu, density and ct_sigma"), "{e}");
+    let e = bad("path = \"flight.mu\"\nvalues = [0.1]\nrange = { start = 0.0, stop = 1.0, count = 2 }");
+    assert!(e.contains("exactly one of `values` or `range`"), "{e}");
+    let e = bad("path = \"sections.spar.top\"\nvalues = [1]\ntemplate = \"[0]_s\"");
+    assert!(e.contains("template") && e.contains("{}"), "{e}");
+    let e = sweep("name = \"t\"\ncase = \"baseline\"\noutputs = [\"lag_damping\"]\n").unwrap_err();
+    assert!(e.contains("lag_damping") && e.contains("lag1_damping_ratio"), "{e}");
+    let e = sweep("name = \"t\"\ncase = \"nope.toml\"\n").unwrap_err();
+    assert!(e.contains("test.toml") && e.contains("nope.toml"), "{e}");
+}
+
+#[test]
+fn a_bad_value_fails_its_point_with_the_path_and_value_in_the_row() {
+    // A key the case format does not have, and a stacking that does not parse: each is its
+    // point's failure, recorded in its row with the sweep file, the path and the value.
+    for (param, expected) in [
+        ("path = \"blade.twist_deg\"\nvalues = [1.0]", ["blade.twist_deg = 1.0", "unknown field `twist_deg`"]),
+        ("path = \"sections.spar.top\"\nvalues = [\"[0_3/(x)_6]_s\"]", ["sections.spar.top = \"[0_3/(x)_6]_s\"", "bad stacking sequence"]),
+    ] {
+        let s = sweep(&format!("{HEAD}[[parameter]]\n{param}\n")).unwrap();
+        let row = point::run(&s, 0);
+        assert_eq!(row.0[2], Cell::Text("failed".into()));
+        let Cell::Text(error) = &row.0[3] else { panic!("a failed row has its error: {row:?}") };
+        assert!(error.contains("test.toml point 0") && expected.iter().all(|e| error.contains(e)), "{error}");
+        assert!(row.0[4..].iter().all(|c| *c == Cell::Empty), "no outputs for a point that never ran");
+    }
+}
