@@ -134,3 +134,34 @@ fn the_heat_map_greys_out_failed_points() {
     assert!(!done.status.success() && stderr.contains("no column `lag_damping`"), "{stderr}");
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn ingested_rows_are_checked_and_a_lost_worker_is_a_failed_row() {
+    let dir = scratch("ingest");
+    let out = dir.join("results.csv");
+    let ingest = |input: &str| {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_flexrotor"))
+            .args(["sweep", &smoke(), "--out", out.to_str().unwrap(), "--ingest"])
+            .stdin(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::io::Write::write_all(child.stdin.as_mut().unwrap(), input.as_bytes()).unwrap();
+        child.wait_with_output().unwrap()
+    };
+    let done = ingest("{\"point\": 1, \"error\": \"worker process failed: killed\"}\n");
+    assert!(done.status.success(), "{}", String::from_utf8_lossy(&done.stderr));
+    let table = Table::read(&out, None).unwrap();
+    let row = &table.rows[0];
+    assert_eq!(row.point(), Some(1));
+    assert_eq!((cell(&table, row, "ply_deg"), cell(&table, row, "flight.mu")), (&Cell::Integer(-15), &Cell::Number(0.6)), "the inputs come from the sweep");
+    assert_eq!(cell(&table, row, "status"), &Cell::Text("failed".into()));
+    // A row whose inputs are not the sweep's at its point is refused, and nothing is written.
+    let mut foreign = flexrotor::sweep::point::failed_row(&flexrotor::sweep::Sweep::load(Path::new(&smoke())).unwrap(), 2, "x");
+    foreign.0[1] = Cell::Integer(45);
+    let done = ingest(&(foreign.to_json(&table.columns) + "\n"));
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(!done.status.success() && stderr.contains("stdin line 1") && stderr.contains("point 2"), "{stderr}");
+    assert_eq!(Table::read(&out, None).unwrap().rows.len(), 1);
+    let _ = std::fs::remove_dir_all(dir);
+}

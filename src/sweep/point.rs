@@ -79,11 +79,16 @@ pub fn stability_table(problem: &TrimProblem, trim: &TrimSolution, tolerance: f6
         .collect())
 }
 
-/// Runs point `k` of the sweep: its row, with the error of a failed point in it.
+/// Runs point `k` of the sweep: its row, with the error of a failed point in it. A panic in
+/// the analysis (a defect, not an input error) also fails only its point, with its message.
 pub fn run(sweep: &Sweep, k: usize) -> Row {
     let mut outputs = vec![Cell::Empty; OUTPUTS.len()];
-    let result = analyse(sweep, k, &mut outputs);
-    row(sweep, k, result.err().map(|e| e.to_string()), &outputs)
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| analyse(sweep, k, &mut outputs)));
+    let error = match result {
+        Ok(done) => done.err().map(|e| e.to_string()),
+        Err(panic) => Some(format!("the analysis panicked: {}", panic.downcast_ref::<String>().map(String::as_str).or(panic.downcast_ref::<&str>().copied()).unwrap_or("(no message)"))),
+    };
+    row(sweep, k, error, &outputs)
 }
 
 /// The row of point `k` failed outside its analysis (a worker process that died, say).
