@@ -9,9 +9,10 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use flexrotor::sweep::results::columns;
+use flexrotor::sweep::results::{columns, done_points};
 use flexrotor::sweep::{Cell, ResultsFile, Row, Sweep, Table, point};
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use rayon::prelude::*;
 
 use super::CommandResult;
@@ -43,11 +44,12 @@ pub struct SweepArgs {
 /// Runs the sweep, or one of its single-purpose modes.
 pub fn run(args: &SweepArgs) -> CommandResult {
     let sweep = Sweep::load(&args.sweep)?;
+    if args.pending {
+        let done = done_points(&args.out, &columns(&sweep))?;
+        return super::print_json(&(0..sweep.len()).filter(|k| !done.contains(k)).collect::<Vec<_>>());
+    }
     let mut results = ResultsFile::open(&args.out, columns(&sweep))?;
     let pending: Vec<usize> = (0..sweep.len()).filter(|k| !results.done().contains(k)).collect();
-    if args.pending {
-        return super::print_json(&pending);
-    }
     if args.ingest {
         return ingest(&sweep, &mut results);
     }
@@ -95,7 +97,8 @@ fn run_all(sweep: &Sweep, results: &mut ResultsFile, pending: &[usize], args: &S
             }
             if let Some(Cell::Text(error)) = row.0.get(sweep.parameters.len() + 2) {
                 failed += 1;
-                bar.println(format!("point {} failed: {}", row.point().unwrap_or(0), error.lines().next().unwrap_or("")));
+                let message = format!("point {} failed: {}", row.point().unwrap_or(0), error.lines().next().unwrap_or(""));
+                if bar.is_hidden() { eprintln!("{message}") } else { bar.println(message) }
             }
             bar.set_message(format!("{failed} failed"));
             bar.inc(1);
@@ -244,16 +247,21 @@ fn heat_map(path: &Path, title: &str, labels: [&str; 3], cells: &[(f64, f64, Opt
     let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
     root.fill(&WHITE)?;
     let root = root.titled(title, ("sans-serif", 20))?;
-    let (main, bar) = root.split_horizontally(760);
+    let (main, bar) = root.split_horizontally(740);
     let mut chart = ChartBuilder::on(&main).margin(15).x_label_area_size(40).y_label_area_size(70).build_cartesian_2d(xe[0]..xe[xe.len() - 1], ye[0]..ye[ye.len() - 1])?;
-    chart.configure_mesh().disable_mesh().x_desc(labels[0]).y_desc(labels[1]).draw()?;
+    chart.configure_mesh().disable_mesh().x_desc(labels[0]).y_desc(labels[1]).label_style(("sans-serif", 14)).axis_desc_style(("sans-serif", 14)).draw()?;
     chart.draw_series(cells.iter().map(|&(x, y, z)| {
         let (i, j) = (xs.partition_point(|v| *v < x), ys.partition_point(|v| *v < y));
         let fill = z.map_or(RGBColor(190, 190, 190), |v| colour((v - low) / span));
         Rectangle::new([(xe[i], ye[j]), (xe[i + 1], ye[j + 1])], fill.filled())
     }))?;
+    let label_style = TextStyle::from(("sans-serif", 14).into_font()).pos(Pos::new(HPos::Center, VPos::Center));
+    chart.draw_series(cells.iter().filter_map(|&(x, y, z)| {
+        let colour: &'static RGBColor = if (z? - low) / span > 0.6 { &BLACK } else { &WHITE };
+        Some(Text::new(format!("{:.4}", z?), (x, y), label_style.color(colour)))
+    }))?;
     let mut scale = ChartBuilder::on(&bar).margin(15).margin_left(5).y_label_area_size(70).x_label_area_size(40).build_cartesian_2d(0.0..1.0, low..(low + span))?;
-    scale.configure_mesh().disable_mesh().disable_x_axis().y_desc(labels[2]).draw()?;
+    scale.configure_mesh().disable_mesh().disable_x_axis().y_desc(labels[2]).y_label_style(("sans-serif", 14)).axis_desc_style(("sans-serif", 14)).draw()?;
     let steps = 64;
     scale.draw_series((0..steps).map(|k| {
         let (a, b) = (low + span * k as f64 / steps as f64, low + span * (k + 1) as f64 / steps as f64);

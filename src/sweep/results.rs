@@ -179,6 +179,19 @@ fn json_keys(text: &str) -> Result<Vec<String>, serde_json::Error> {
     serde::Deserializer::deserialize_map(&mut serde_json::Deserializer::from_str(text), Keys)
 }
 
+/// The points already in the results file at `path`, which must have `columns`; none if it
+/// does not exist or is empty.
+pub fn done_points(path: &Path, columns: &[String]) -> Result<BTreeSet<usize>, SweepError> {
+    if path.as_os_str() == "-" || !std::fs::metadata(path).map(|m| m.len() > 0).unwrap_or(false) {
+        return Ok(BTreeSet::new());
+    }
+    let table = Table::read(path, Some(columns))?;
+    if table.columns != columns {
+        return Err(results_error(path, format!("its columns ({}) are not this sweep's ({}): write to another file", table.columns.join(", "), columns.join(", "))));
+    }
+    Ok(table.rows.iter().filter_map(Row::point).collect())
+}
+
 /// A results file open for appending rows, knowing the points it already holds.
 pub struct ResultsFile {
     path: PathBuf,
@@ -197,14 +210,7 @@ impl ResultsFile {
             return Ok(Self { path: path.to_path_buf(), format, columns, done: BTreeSet::new(), file: Box::new(std::io::stdout()) });
         }
         let existing = std::fs::metadata(path).map(|m| m.len() > 0).unwrap_or(false);
-        let mut done = BTreeSet::new();
-        if existing {
-            let table = Table::read(path, Some(&columns))?;
-            if table.columns != columns {
-                return Err(results_error(path, format!("its columns ({}) are not this sweep's ({}): write to another file", table.columns.join(", "), columns.join(", "))));
-            }
-            done = table.rows.iter().filter_map(Row::point).collect();
-        }
+        let done = done_points(path, &columns)?;
         let file = std::fs::OpenOptions::new().create(true).append(true).open(path).map_err(|e| results_error(path, format!("cannot open for writing: {e}")))?;
         let mut results = Self { path: path.to_path_buf(), format, columns, done, file: Box::new(file) };
         if !existing && format == Format::Csv {
