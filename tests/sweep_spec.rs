@@ -60,7 +60,7 @@ fn unknown_tables_keys_and_flight_fields_are_refused_naming_the_path() {
     let e = bad("path = \"sections.spra.top\"\nvalues = [\"0\"]");
     assert!(e.contains("test.toml") && e.contains("sections.spra.top") && e.contains("no table `sections.spra`"), "{e}");
     let e = bad("path = \"flight.speed\"\nvalues = [1.0]");
-    assert!(e.contains("flight.speed") && e.contains("mu, density and ct_sigma"), "{e}");
+    assert!(e.contains("flight.speed") && e.contains("mu, density, ct_sigma"), "{e}");
     let e = bad("path = \"flight.mu\"\nvalues = [0.1]\nrange = { start = 0.0, stop = 1.0, count = 2 }");
     assert!(e.contains("exactly one of `values` or `range`"), "{e}");
     let e = bad("path = \"sections.spar.top\"\nvalues = [1]\ntemplate = \"[0]_s\"");

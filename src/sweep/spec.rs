@@ -12,8 +12,8 @@ use crate::case::{BUILTIN_CASES, Case};
 use super::point::OUTPUTS;
 use super::{Cell, SweepError};
 
-/// The prefix of the flight-condition paths, which are not case fields.
-const FLIGHT: &str = "flight";
+/// The keys of the flight-condition paths `flight.<key>`, which are not case fields.
+const FLIGHT_KEYS: [&str; 3] = ["mu", "density", "ct_sigma"];
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -125,8 +125,6 @@ pub struct Sweep {
     pub origin: String,
     /// The base case's parsed TOML.
     base: toml::Table,
-    /// Where the base case came from.
-    base_origin: String,
     /// The analyses.
     pub analysis: Analysis,
     /// The base flight condition.
@@ -174,7 +172,7 @@ impl Sweep {
         if file.analysis.modes == 0 || file.analysis.time_elements == 0 || file.analysis.time_order == 0 || file.analysis.trim_iterations == 0 {
             return Err(error("[analysis] `modes`, `time_elements`, `time_order` and `trim_iterations` must be positive".into()));
         }
-        Ok(Self { name: file.name, origin: origin.to_string(), base, base_origin, analysis: file.analysis, flight: file.flight, parameters, outputs })
+        Ok(Self { name: file.name, origin: origin.to_string(), base, analysis: file.analysis, flight: file.flight, parameters, outputs })
     }
 
     /// Number of points.
@@ -233,11 +231,6 @@ impl Sweep {
             set_weight(&mut case, ct_sigma, flight.density).map_err(|m| self.point_error(k, &assignments, &m))?;
         }
         Ok(PointSetup { case, flight })
-    }
-
-    /// Where the base case came from (a file path or `built-in:<name>`).
-    pub fn base_origin(&self) -> &str {
-        &self.base_origin
     }
 
     fn point_error(&self, k: usize, assignments: &[String], message: &str) -> SweepError {
@@ -325,11 +318,8 @@ fn value_text(value: &toml::Value) -> String {
 
 /// Checks that a path can be set: a flight key, or a key whose parent tables exist in the case.
 fn check_path(base: &toml::Table, path: &str) -> Result<(), String> {
-    if let Some(key) = path.strip_prefix("flight.") {
-        return if ["mu", "density", "ct_sigma"].contains(&key) { Ok(()) } else { Err("the flight keys are mu, density and ct_sigma".into()) };
-    }
-    if path == FLIGHT {
-        return Err("name a flight key: flight.mu, flight.density or flight.ct_sigma".into());
+    if let Some(key) = path.strip_prefix("flight.").or((path == "flight").then_some("")) {
+        return if FLIGHT_KEYS.contains(&key) { Ok(()) } else { Err(format!("the flight keys are {}", FLIGHT_KEYS.join(", "))) };
     }
     parent_table(&mut base.clone(), path).map(|_| ())
 }
