@@ -18,6 +18,7 @@ pub mod loads;
 pub mod log;
 pub mod response;
 pub mod section;
+pub mod sim;
 pub mod stability;
 pub mod trim;
 pub mod units;

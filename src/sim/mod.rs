@@ -1,0 +1,161 @@
+//! The time-marching rotor (MODEL.md 3, "Time-marching model"): the modal blade physics of the
+//! periodic response ([`crate::response::blade`]) as a first-order state-space model, each blade
+//! integrated on its own (no periodicity or identical-response assumption), three Pitt-Peters
+//! inflow states and the azimuth as states, advanced by explicit fourth-order Runge-Kutta with a
+//! fixed azimuth step. Inputs are the pitch controls, shaft tilts, airspeed and hub angular
+//! rates; outputs the fixed-frame hub loads by force summation at the blade roots, C_T, torque
+//! and power. Frames and signs: docs/conventions.md; equations, state vector and step: docs/sim.md.
+
+mod rk4;
+mod rotor;
+
+pub use rotor::Rotor;
+
+use crate::loads::hub::HubLoads;
+use crate::response::blade::TipDeflections;
+
+/// Section aerodynamics of the marching model.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum AeroModel {
+    /// Quasi-steady strip theory, as the periodic response.
+    #[default]
+    QuasiSteady,
+    /// Leishman-Beddoes attached-flow indicial states (not yet in the marching model).
+    LeishmanBeddoes,
+}
+
+/// Inflow model of the marching model.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum InflowModel {
+    /// Drees' linear distribution about the mean induced inflow, which is the first Pitt-Peters
+    /// state driven by C_T alone (momentum balance with apparent mass); the harmonic states
+    /// stay zero. A steady periodic state reproduces the trim's momentum inflow.
+    Drees,
+    /// The three-state Pitt-Peters dynamic inflow driven by C_T and the hub roll and pitch
+    /// moments.
+    #[default]
+    PittPeters,
+}
+
+/// Settings of the marching model.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SimOptions {
+    /// Blade modes kept (the paper: 8).
+    pub modes: usize,
+    /// Section aerodynamics.
+    pub aero: AeroModel,
+    /// Inflow model.
+    pub inflow: InflowModel,
+    /// Fixed internal integration step as an azimuth increment (rad).
+    pub azimuth_step: f64,
+    /// Air density (kg/m^3).
+    pub density: f64,
+    /// Rotor speed (rad/s); `None` takes the case's.
+    pub omega: Option<f64>,
+}
+
+impl Default for SimOptions {
+    /// 8 modes, quasi-steady aero, Pitt-Peters inflow, a 2.5 deg step (docs/sim.md, "Step"),
+    /// sea-level density 1.225 kg/m^3, the case's rotor speed.
+    fn default() -> Self {
+        Self {
+            modes: 8,
+            aero: AeroModel::QuasiSteady,
+            inflow: InflowModel::PittPeters,
+            azimuth_step: 2.5f64.to_radians(),
+            density: 1.225,
+            omega: None,
+        }
+    }
+}
+
+/// The inputs of the marching model (rad, m/s, rad/s).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct RotorInputs {
+    /// Collective pitch at 0.75 R (rad).
+    pub theta0: f64,
+    /// Lateral cyclic pitch, the cos psi coefficient (rad).
+    pub theta1c: f64,
+    /// Longitudinal cyclic pitch, the sin psi coefficient (rad).
+    pub theta1s: f64,
+    /// Longitudinal shaft tilt, + forward (rad).
+    pub alpha_s: f64,
+    /// Lateral shaft tilt, + toward starboard (rad).
+    pub phi_s: f64,
+    /// Flight speed (m/s).
+    pub airspeed: f64,
+    /// Hub roll rate about +x_H (aft), rad/s: + rolls the starboard side up.
+    pub p_hub: f64,
+    /// Hub pitch rate about +y_H (starboard), rad/s: + pitches the nose up.
+    pub q_hub: f64,
+}
+
+impl RotorInputs {
+    /// The fields by name, in declaration order (the CSV columns and FMU variable names).
+    pub const FIELDS: [&'static str; 8] = ["theta0", "theta1c", "theta1s", "alpha_s", "phi_s", "airspeed", "p_hub", "q_hub"];
+
+    /// The values in the order of [`Self::FIELDS`].
+    pub fn to_array(&self) -> [f64; 8] {
+        [self.theta0, self.theta1c, self.theta1s, self.alpha_s, self.phi_s, self.airspeed, self.p_hub, self.q_hub]
+    }
+
+    /// From values in the order of [`Self::FIELDS`].
+    pub fn from_array(v: [f64; 8]) -> Self {
+        Self { theta0: v[0], theta1c: v[1], theta1s: v[2], alpha_s: v[3], phi_s: v[4], airspeed: v[5], p_hub: v[6], q_hub: v[7] }
+    }
+}
+
+/// The outputs of the marching model at one instant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RotorOutputs {
+    /// Hub loads at the hub centre, fixed hub frame H (N, N m), by force summation of every
+    /// blade's root loads.
+    pub hub: HubLoads,
+    /// Thrust coefficient `Fz / (rho pi R^2 (Omega R)^2)`.
+    pub ct: f64,
+    /// Shaft power `torque * Omega` (W).
+    pub power: f64,
+    /// Rotor torque, the shaft torque that drives the rotor, `-Mz` (N m, + for a rotor that
+    /// absorbs power).
+    pub torque: f64,
+    /// Induced inflow states `[lambda0, lambda1c, lambda1s]` (in units of Omega R).
+    pub inflow: [f64; 3],
+    /// Tip deflections of each blade, blade frame.
+    pub tip: Vec<TipDeflections>,
+    /// Azimuth of blade 1 in `[0, 2 pi)` (rad); blade `m` (from 0) is at `psi + 2 pi m / N`.
+    pub azimuth: f64,
+    /// Simulated time (s).
+    pub time: f64,
+}
+
+/// Errors of the marching model; each names what is wrong.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    /// The case or the options cannot make a rotor.
+    #[error("{0}")]
+    Setup(String),
+    /// A model option that is not implemented yet.
+    #[error("not supported: {0}")]
+    Unsupported(String),
+    /// A non-finite or out-of-range input.
+    #[error("input `{field}` = {value}: {reason}")]
+    Input {
+        /// The input's name.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// A state vector of the wrong length or with non-finite entries.
+    #[error("state: {0}")]
+    State(String),
+    /// The model left its domain while marching (for example no mass flow through the disk).
+    #[error("at t = {time} s: {reason}")]
+    Evaluation {
+        /// Simulated time (s).
+        time: f64,
+        /// What failed.
+        reason: String,
+    },
+}

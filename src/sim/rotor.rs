@@ -1,0 +1,442 @@
+//! The marching rotor: state layout, derivatives, integration and outputs (docs/sim.md).
+
+use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
+
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+use nalgebra::Vector3;
+
+use super::rk4::Rk4;
+use super::{AeroModel, InflowModel, RotorInputs, RotorOutputs, SimError, SimOptions};
+use crate::case::Case;
+use crate::inflow::{DreesInflow, PittPetersInput, PittPetersState, pitt_peters};
+use crate::loads::hub::{self, BladeRootLoads, HubLoads};
+use crate::response::blade::{InflowField, ModalBlade, Operating, PitchControls};
+use crate::response::fet::SecondOrderSystem;
+use crate::response::loads::BladeState;
+use crate::trim::coupled::{TrimProblem, TrimSolution};
+
+/// Mean induced inflow ratio a start from rest begins with: the Pitt-Peters mass flow needs
+/// flow through the disk, which the still air of a hovering rotor at rest does not give.
+const REST_INFLOW: f64 = 1e-3;
+
+/// What does not change while marching: the blade and the rotor's constants.
+struct Model {
+    blade: ModalBlade,
+    blades: usize,
+    /// `(Phi^T M Phi)^-1`.
+    mass_inverse: Mat<f64>,
+    /// `Phi^T int N_w^T m r dx`: the modal projection of the flap inertia load per unit hub
+    /// rate (kg m), see [`Rotor::hub_rate_forcing`].
+    gyroscopic_flap: Vec<f64>,
+    /// `int m r dx` (kg m) and `int m r (r - x_hub) dx` (kg m^2) over the blade.
+    mass_moments: (f64, f64),
+    /// Loads normalization `rho pi R^2 (Omega R)^2` (N).
+    force_scale: f64,
+}
+
+impl Model {
+    fn omega(&self) -> f64 {
+        self.blade.beam.omega
+    }
+
+    fn tip_speed(&self) -> f64 {
+        self.blade.beam.omega * self.blade.beam.radius
+    }
+}
+
+/// A rotor of identical blades marched in time, each blade on its own. `Clone` copies the
+/// whole state (the FMU's saved state); the blade model is shared, read only.
+#[derive(Clone)]
+pub struct Rotor {
+    model: Arc<Model>,
+    options: SimOptions,
+    inputs: RotorInputs,
+    time: f64,
+    /// `[blade 1: eta, eta_t, blade 2: ..., lambda0, lambda1s, lambda1c, psi]`.
+    x: Vec<f64>,
+    rk4: Rk4,
+}
+
+/// Everything the derivatives give at one state: per blade the modal accelerations (1/s^2),
+/// the hub loads of all blades (the inflow's forcing) and the inflow rates (1/s).
+struct Evaluation {
+    accelerations: Vec<Vec<f64>>,
+    hub: HubLoads,
+    inflow_rate: [f64; 3],
+}
+
+impl Rotor {
+    /// The rotor of a case with a `[rotor]` and a `[vehicle]` table. The blade is the trim's
+    /// (the same reference pitch and modes as [`TrimProblem::new`] at this density), so that a
+    /// trim of the same case, density and mode count can start it.
+    pub fn new(case: &Case, options: &SimOptions) -> Result<Self, SimError> {
+        if options.aero == AeroModel::LeishmanBeddoes {
+            return Err(SimError::Unsupported("Leishman-Beddoes aerodynamics in the marching model (use quasi-steady)".into()));
+        }
+        if !(options.azimuth_step > 0.0 && options.azimuth_step <= 0.2) {
+            return Err(SimError::Setup(format!("azimuth_step = {} rad: must lie in (0, 0.2]", options.azimuth_step)));
+        }
+        if options.modes == 0 {
+            return Err(SimError::Setup("modes = 0: at least one blade mode is needed".into()));
+        }
+        let mut case = case.clone();
+        if let Some(omega) = options.omega {
+            if !(omega.is_finite() && omega > 0.0) {
+                return Err(SimError::Setup(format!("omega = {omega} rad/s: must be positive")));
+            }
+            case.blade.omega = omega;
+        }
+        let trim = TrimProblem::new(&case, 0.0, options.density, options.modes).map_err(|e| SimError::Setup(e.to_string()))?;
+        let blade = trim.blade;
+        let n = blade.mode_count();
+        let mass_inverse = blade.problem(&at_rest()).mass().partial_piv_lu().solve(Mat::<f64>::identity(n, n));
+        let (gyroscopic_flap, mass_moments) = flap_inertia(&blade);
+        let radius = blade.beam.radius;
+        let force_scale = options.density * PI * radius * radius * (blade.beam.omega * radius).powi(2);
+        let model = Model { blade, blades: trim.blades, mass_inverse, gyroscopic_flap, mass_moments, force_scale };
+        let mut rotor = Self { model: Arc::new(model), options: options.clone(), inputs: RotorInputs::default(), time: 0.0, x: Vec::new(), rk4: Rk4::default() };
+        rotor.start_from_rest();
+        Ok(rotor)
+    }
+
+    /// The options the rotor was made with.
+    pub fn options(&self) -> &SimOptions {
+        &self.options
+    }
+
+    /// Sets the inputs held from now on; a non-finite value is an error naming the field.
+    pub fn set_inputs(&mut self, inputs: &RotorInputs) -> Result<(), SimError> {
+        for (field, value) in RotorInputs::FIELDS.iter().zip(inputs.to_array()) {
+            if !value.is_finite() {
+                return Err(SimError::Input { field, value, reason: "must be finite" });
+            }
+        }
+        if inputs.airspeed < 0.0 {
+            return Err(SimError::Input { field: "airspeed", value: inputs.airspeed, reason: "must not be negative" });
+        }
+        if inputs.alpha_s.cos() <= 0.0 {
+            return Err(SimError::Input { field: "alpha_s", value: inputs.alpha_s, reason: "the shaft tilt must stay within +-90 deg" });
+        }
+        self.inputs = *inputs;
+        Ok(())
+    }
+
+    /// The inputs in force.
+    pub fn inputs(&self) -> &RotorInputs {
+        &self.inputs
+    }
+
+    /// Time zero, blade 1 at azimuth zero, every blade at the reference static equilibrium
+    /// at rest in the rotating frame, the inflow states zero but for a small mean inflow
+    /// (1e-3) that gives the Pitt-Peters mass flow a direction.
+    pub fn start_from_rest(&mut self) {
+        self.time = 0.0;
+        self.x = vec![0.0; self.inflow_offset() + 4];
+        let i = self.inflow_offset();
+        self.x[i] = REST_INFLOW;
+    }
+
+    /// Time zero, blade 1 at azimuth zero and every blade on the trim's periodic response at
+    /// its own azimuth; the inputs become the trim's controls, shaft tilts and airspeed (hub
+    /// rates zero); the mean inflow is the trim's, the Pitt-Peters harmonics Drees' gradients
+    /// of it. The trim must be of the same case, density and mode count.
+    pub fn start_from_trim(&mut self, trim: &TrimSolution) -> Result<(), SimError> {
+        let n = self.model.blade.mode_count();
+        let got = trim.response.at(0.0).0.len();
+        if got != n {
+            return Err(SimError::State(format!("the trim has {got} blade modes, the rotor {n}")));
+        }
+        let c = &trim.controls;
+        let airspeed = trim.operating.mu * self.model.tip_speed() / c.alpha_s.cos();
+        let inputs = RotorInputs { theta0: c.theta_75, theta1c: c.theta_1c, theta1s: c.theta_1s, alpha_s: c.alpha_s, phi_s: c.phi_s, airspeed, p_hub: 0.0, q_hub: 0.0 };
+        self.set_inputs(&inputs)?;
+        self.time = 0.0;
+        let omega = self.model.omega();
+        for m in 0..self.model.blades {
+            let (eta, eta_psi) = trim.response.at(self.blade_azimuth(0.0, m));
+            let o = 2 * n * m;
+            self.x[o..o + n].copy_from_slice(&eta);
+            for k in 0..n {
+                self.x[o + n + k] = omega * eta_psi[k];
+            }
+        }
+        let lambda0 = trim.induced_inflow;
+        let (kx, ky) = match (trim.operating.inflow, self.options.inflow) {
+            (InflowField::Drees(d), InflowModel::PittPeters) => (d.kx, d.ky),
+            _ => (0.0, 0.0),
+        };
+        let i = self.inflow_offset();
+        self.x[i..i + 4].copy_from_slice(&[lambda0, lambda0 * ky, lambda0 * kx, 0.0]);
+        Ok(())
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Marches `dt` seconds with the inputs held: whole fixed steps of `azimuth_step / Omega`,
+    /// then one partial step to land on `t + dt` exactly.
+    pub fn advance(&mut self, dt: f64) -> Result<(), SimError> {
+        if !(dt.is_finite() && dt >= 0.0) {
+            return Err(SimError::Input { field: "dt", value: dt, reason: "the time step must be finite and not negative" });
+        }
+        let h = self.options.azimuth_step / self.model.omega();
+        let whole = (dt / h + 1e-9).floor();
+        let rest = dt - whole * h;
+        let steps = (0..whole as usize).map(|_| h).chain((rest.abs() > 1e-12 * h).then_some(rest));
+        let (mut rk4, mut x) = (std::mem::take(&mut self.rk4), std::mem::take(&mut self.x));
+        let mut t = self.time;
+        let result = steps.into_iter().try_for_each(|step| {
+            let r = rk4.step(t, step, &mut x, |t, x, dx| self.evaluate_derivatives(t, x, dx));
+            t += step;
+            r
+        });
+        (self.rk4, self.x) = (rk4, x);
+        result?;
+        self.time += dt;
+        Ok(())
+    }
+
+    /// The outputs at the current time, state and inputs.
+    pub fn outputs(&self) -> RotorOutputs {
+        let model = &self.model;
+        let (hub, _) = match self.evaluate(&self.x) {
+            Ok(e) => (e.hub, e.inflow_rate),
+            Err(_) => (HubLoads { force: Vector3::repeat(f64::NAN), moment: Vector3::repeat(f64::NAN) }, [f64::NAN; 3]),
+        };
+        let n = model.blade.mode_count();
+        let psi = self.x[self.inflow_offset() + 3];
+        let tip = (0..model.blades).map(|m| model.blade.tip(&model.blade.state(&self.x[2 * n * m..2 * n * m + n]))).collect();
+        let inflow = self.inflow_state(&self.x);
+        let torque = -hub.moment.z;
+        RotorOutputs {
+            ct: hub.force.z / model.force_scale,
+            power: torque * model.omega(),
+            torque,
+            hub,
+            inflow: [inflow.lambda0, inflow.lambda1c, inflow.lambda1s],
+            tip,
+            azimuth: psi.rem_euclid(TAU),
+            time: self.time,
+        }
+    }
+
+    /// Length of the state vector: `2 N_modes` per blade, 3 inflow states, the azimuth.
+    pub fn state_len(&self) -> usize {
+        self.x.len()
+    }
+
+    /// The state vector (layout in [`Self::state_names`]).
+    pub fn state(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Names of the states: `blade<m>.eta<k>` (modal displacement, unit-mass modes) and
+    /// `blade<m>.eta<k>_dot` (its time rate, 1/s), then `lambda0`, `lambda1s`, `lambda1c`
+    /// (induced inflow ratios) and `azimuth` (blade 1, rad, not wrapped).
+    pub fn state_names(&self) -> Vec<String> {
+        let n = self.model.blade.mode_count();
+        let mut names = Vec::with_capacity(self.x.len());
+        for m in 1..=self.model.blades {
+            names.extend((1..=n).map(|k| format!("blade{m}.eta{k}")));
+            names.extend((1..=n).map(|k| format!("blade{m}.eta{k}_dot")));
+        }
+        names.extend(["lambda0", "lambda1s", "lambda1c", "azimuth"].map(String::from));
+        names
+    }
+
+    /// Sets the time and the whole state (for Model Exchange and to restore a saved run).
+    pub fn set_state(&mut self, time: f64, x: &[f64]) -> Result<(), SimError> {
+        if x.len() != self.x.len() {
+            return Err(SimError::State(format!("{} values given, the rotor has {} states", x.len(), self.x.len())));
+        }
+        if !time.is_finite() {
+            return Err(SimError::State(format!("time = {time} must be finite")));
+        }
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(SimError::State(format!("state {} (`{}`) = {} must be finite", i, self.state_names()[i], x[i])));
+        }
+        self.time = time;
+        self.x.copy_from_slice(x);
+        Ok(())
+    }
+
+    /// Writes `dx/dt` at the current time, state and inputs into `out` (length
+    /// [`Self::state_len`]); all NaN where the model is outside its domain.
+    pub fn derivatives(&self, out: &mut [f64]) {
+        if self.evaluate_derivatives(self.time, &self.x, out).is_err() {
+            out.fill(f64::NAN);
+        }
+    }
+
+    /// Modal displacements of blade `blade` (from 0), unit-mass modes.
+    pub fn modal_coordinates(&self, blade: usize) -> &[f64] {
+        let n = self.model.blade.mode_count();
+        &self.x[2 * n * blade..2 * n * blade + n]
+    }
+
+    /// Index of `lambda0` in the state.
+    fn inflow_offset(&self) -> usize {
+        2 * self.model.blade.mode_count() * self.model.blades
+    }
+
+    /// Azimuth of blade `m` when blade 1 is at `psi`.
+    fn blade_azimuth(&self, psi: f64, m: usize) -> f64 {
+        psi + TAU * m as f64 / self.model.blades as f64
+    }
+
+    fn inflow_state(&self, x: &[f64]) -> PittPetersState {
+        let i = self.inflow_offset();
+        PittPetersState { lambda0: x[i], lambda1s: x[i + 1], lambda1c: x[i + 2] }
+    }
+
+    /// Advance ratio and free-stream inflow ratio of the inputs (as the trim: `mu = V cos
+    /// alpha_s / Omega R`, `lambda_free = V sin alpha_s cos phi_s / Omega R`).
+    fn free_stream(&self) -> (f64, f64) {
+        let v = self.inputs.airspeed / self.model.tip_speed();
+        (v * self.inputs.alpha_s.cos(), v * self.inputs.alpha_s.sin() * self.inputs.phi_s.cos())
+    }
+
+    /// The blade's flight condition: the inflow field over the disk as a Drees-form linear
+    /// distribution about the mean induced inflow, with the hub rates' apparent inflow
+    /// `r (p sin psi - q cos psi) / Omega` (docs/sim.md, "Hub rates").
+    fn operating(&self, inflow: &PittPetersState) -> Result<Operating, String> {
+        let (mu, lambda_free) = self.free_stream();
+        let lambda0 = inflow.lambda0;
+        if !(lambda0 > 0.0) {
+            return Err(format!("mean induced inflow lambda0 = {lambda0} is not positive"));
+        }
+        let omega = self.model.omega();
+        let (mut kx, mut ky) = match self.options.inflow {
+            InflowModel::Drees => {
+                let d = DreesInflow::new(mu, lambda_free + lambda0, lambda0).map_err(|e| e.to_string())?;
+                (d.kx, d.ky)
+            }
+            InflowModel::PittPeters => (inflow.lambda1c / lambda0, inflow.lambda1s / lambda0),
+        };
+        kx -= self.inputs.q_hub / (omega * lambda0);
+        ky += self.inputs.p_hub / (omega * lambda0);
+        let controls = PitchControls { theta_75: self.inputs.theta0, theta_1c: self.inputs.theta1c, theta_1s: self.inputs.theta1s };
+        Ok(Operating { mu, inflow: InflowField::Drees(DreesInflow { free: lambda_free, induced: lambda0, kx, ky }), controls })
+    }
+
+    /// `p cos psi + q sin psi`: the hub angular velocity along the blade axis (rad/s).
+    fn hub_rate_along(&self, psi: f64) -> f64 {
+        let (s, c) = psi.sin_cos();
+        self.inputs.p_hub * c + self.inputs.q_hub * s
+    }
+
+    /// The state derivative, or why the model cannot give it.
+    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64]) -> Result<(), SimError> {
+        let e = self.evaluate(x).map_err(|reason| SimError::Evaluation { time, reason })?;
+        let n = self.model.blade.mode_count();
+        for (m, accel) in e.accelerations.iter().enumerate() {
+            let o = 2 * n * m;
+            out[o..o + n].copy_from_slice(&x[o + n..o + 2 * n]);
+            out[o + n..o + 2 * n].copy_from_slice(accel);
+        }
+        let i = self.inflow_offset();
+        out[i..i + 3].copy_from_slice(&e.inflow_rate);
+        out[i + 3] = self.model.omega();
+        Ok(())
+    }
+
+    /// Modal accelerations of every blade, hub loads and inflow rates at state `x`.
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, String> {
+        let model = &self.model;
+        let blade = &model.blade;
+        let n = blade.mode_count();
+        let omega = model.omega();
+        let inflow = self.inflow_state(x);
+        let op = self.operating(&inflow)?;
+        let problem = blade.problem(&op);
+        let psi = x[self.inflow_offset() + 3];
+        let mut hub = HubLoads::default();
+        let mut accelerations = Vec::with_capacity(model.blades);
+        let mut f = vec![0.0; n];
+        for m in 0..model.blades {
+            let psi_m = self.blade_azimuth(psi, m);
+            let o = 2 * n * m;
+            let (eta, eta_t) = (&x[o..o + n], &x[o + n..o + 2 * n]);
+            let eta_psi: Vec<f64> = eta_t.iter().map(|v| v / omega).collect();
+            problem.force(psi_m, eta, &eta_psi, &mut f);
+            let hub_rate = self.hub_rate_along(psi_m);
+            for k in 0..n {
+                f[k] += 2.0 * hub_rate * model.gyroscopic_flap[k] / omega;
+            }
+            let accel: Vec<f64> = (0..n).map(|i| -omega * omega * (0..n).map(|j| model.mass_inverse[(i, j)] * f[j]).sum::<f64>()).collect();
+            let root = self.root_loads(&op, psi_m, eta, eta_t, &accel);
+            hub = hub + hub::blade_contribution(&root, psi_m, blade.beam.precone, blade.beam.hub_length);
+            accelerations.push(accel);
+        }
+        let inflow_rate = self.inflow_rate(&inflow, &hub)?;
+        Ok(Evaluation { accelerations, hub, inflow_rate })
+    }
+
+    /// Root loads of one blade by force summation, with the inertia load of the hub rates.
+    fn root_loads(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], eta_tt: &[f64]) -> BladeRootLoads {
+        let blade = &self.model.blade;
+        let q = blade.state(eta);
+        let mut q_t = vec![0.0; q.len()];
+        blade.add_modal(&mut q_t, eta_t, 1.0);
+        let mut q_tt = vec![0.0; q.len()];
+        blade.add_modal(&mut q_tt, eta_tt, 1.0);
+        let mut loads = blade.root_loads(op, &BladeState { q, q_t, q_tt }, psi);
+        let (first, second) = self.model.mass_moments;
+        let scale = 2.0 * self.model.omega() * self.hub_rate_along(psi);
+        loads.force.z -= scale * first;
+        loads.moment.y += scale * second;
+        loads
+    }
+
+    /// `dlambda/dt`: Pitt-Peters driven by the hub loads' C_T and moments; Drees: the mean
+    /// state alone, `M_0 dlambda0/dpsi = C_T - 2 V_T lambda0` (momentum with apparent mass).
+    fn inflow_rate(&self, inflow: &PittPetersState, hub: &HubLoads) -> Result<[f64; 3], String> {
+        let (mu, lambda_free) = self.free_stream();
+        let scale = self.model.force_scale;
+        let radius = self.model.blade.beam.radius;
+        let input = PittPetersInput {
+            ct: hub.force.z / scale,
+            c_roll: hub.moment.x / (scale * radius),
+            c_pitch: hub.moment.y / (scale * radius),
+            mu,
+            lambda_free,
+        };
+        let omega = self.model.omega();
+        match self.options.inflow {
+            InflowModel::Drees => {
+                let (vt, _, _) = pitt_peters::mass_flow(&input, inflow.lambda0).map_err(|e| e.to_string())?;
+                Ok([omega * (input.ct - 2.0 * vt * inflow.lambda0) / pitt_peters::APPARENT_MASS[0], 0.0, 0.0])
+            }
+            InflowModel::PittPeters => {
+                let rate = pitt_peters::derivative(&input, inflow).map_err(|e| e.to_string())?;
+                Ok([omega * rate.lambda0, omega * rate.lambda1s, omega * rate.lambda1c])
+            }
+        }
+    }
+}
+
+/// A flight condition for reading the constant modal mass.
+fn at_rest() -> Operating {
+    Operating { mu: 0.0, inflow: InflowField::Uniform(0.0), controls: PitchControls::default() }
+}
+
+/// The flap inertia of the blade along the span: `Phi^T int N_w^T m r dx` (modal), `int m r dx`
+/// and `int m r (r - x_hub) dx`, by the aerodynamic stations' quadrature.
+fn flap_inertia(blade: &ModalBlade) -> (Vec<f64>, (f64, f64)) {
+    let mut load = vec![0.0; blade.equilibrium.len()];
+    let (mut first, mut second) = (0.0, 0.0);
+    for st in &blade.stations {
+        let m = blade.beam.sections[st.element].inertia.mass_per_length;
+        let w = st.weight * m * st.radius;
+        for i in 0..crate::beam::element::ELEMENT_DOFS {
+            load[crate::beam::assembly::global_index(st.element, i)] += w * st.fields[(3, i)];
+        }
+        first += w;
+        second += w * (st.radius - blade.beam.hub_length);
+    }
+    (blade.project(&load), (first, second))
+}
