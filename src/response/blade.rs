@@ -29,9 +29,10 @@ use faer::Mat;
 use nalgebra::SMatrix;
 
 use super::fet::SecondOrderSystem;
+use super::modal_residual::ModalResidual;
 use crate::aero::section::quasi_steady_loads;
 use crate::aero::{SectionInput, SectionParameters};
-use crate::beam::assembly::{self, System};
+use crate::beam::assembly;
 use crate::beam::element::{self, ELEMENT_DOFS, GAUSS_4, KINETIC_FIELDS};
 use crate::beam::{BeamError, BeamModel, ModeSet, modes, statics};
 use crate::inflow::DreesInflow;
@@ -108,6 +109,28 @@ pub(crate) struct Station {
     pub(crate) weight: f64,
     /// `[u_e, v, v_b', w, w_b', phi]` as functions of the element's 19 DOFs.
     pub(crate) fields: SMatrix<f64, KINETIC_FIELDS, ELEMENT_DOFS>,
+    /// The same fields as functions of the modal coordinates (fields by modes), `fields`
+    /// times the mode shapes' rows of the element.
+    modal: Mat<f64>,
+    /// The fields at the reference equilibrium.
+    reference: [f64; KINETIC_FIELDS],
+}
+
+impl Station {
+    /// The fields at the reference equilibrium.
+    pub(crate) fn reference(&self) -> &[f64; KINETIC_FIELDS] {
+        &self.reference
+    }
+
+    /// The fields of a state on all global DOFs.
+    pub(crate) fn values(&self, q: &[f64]) -> [f64; KINETIC_FIELDS] {
+        std::array::from_fn(|r| (0..ELEMENT_DOFS).map(|i| self.fields[(r, i)] * q[assembly::global_index(self.element, i)]).sum())
+    }
+
+    /// The fields of a state whose fields are `offset` plus those of `Phi eta`.
+    pub(crate) fn modal_values(&self, offset: &[f64; KINETIC_FIELDS], eta: &[f64]) -> [f64; KINETIC_FIELDS] {
+        std::array::from_fn(|r| offset[r] + eta.iter().enumerate().map(|(k, e)| self.modal[(r, k)] * e).sum::<f64>())
+    }
 }
 
 /// A blade reduced to its rotating modes, with its aerodynamics.
@@ -126,6 +149,8 @@ pub struct ModalBlade {
     /// `Phi^T G Phi` at the reference state, then its derivatives along each mode and along
     /// the rigid pitch (the last).
     modal_gyroscopic: Vec<Mat<f64>>,
+    /// The modal structural residual as a polynomial (see [`super::modal_residual`]).
+    residual: ModalResidual,
     /// Section aerodynamics (uniform chord and airfoil).
     pub aero: SectionParameters,
     pub(crate) stations: Vec<Station>,
@@ -141,8 +166,9 @@ impl ModalBlade {
         let basis = Mat::from_fn(n, modes.modes.len(), |i, j| modes.modes[j].shape[i]);
         let modal_mass = basis.transpose() * &modes.mass * &basis;
         let modal_gyroscopic = gyroscopic_expansion(&beam, &equilibrium, &basis);
-        let stations = stations(&beam);
-        Ok(Self { beam, equilibrium, modes, basis, modal_mass, modal_gyroscopic, aero, stations })
+        let residual = ModalResidual::new(&beam, &equilibrium, &basis);
+        let stations = stations(&beam, &equilibrium, &basis);
+        Ok(Self { beam, equilibrium, modes, basis, modal_mass, modal_gyroscopic, residual, aero, stations })
     }
 
     /// Number of modes.
@@ -171,13 +197,6 @@ impl ModalBlade {
         (0..self.mode_count()).map(|j| (0..v.len()).map(|i| self.basis[(i, j)] * v[i]).sum()).collect()
     }
 
-    /// The beam with the rigid pitch of azimuth `psi`.
-    fn beam_at(&self, controls: &PitchControls, psi: f64) -> BeamModel {
-        let mut beam = self.beam.clone();
-        beam.collective = controls.at(psi).0;
-        beam
-    }
-
     /// The modal gyroscopic matrix at modal state `eta` and rigid pitch `pitch`.
     fn gyroscopic_at(&self, eta: &[f64], pitch: f64) -> Mat<f64> {
         let mut g = self.modal_gyroscopic[0].clone();
@@ -187,17 +206,36 @@ impl ModalBlade {
         g + &self.modal_gyroscopic[eta.len() + 1] * (pitch - self.beam.collective)
     }
 
-    /// The modal structural forces `Phi^T R(q) + Omega Phi^T G Phi eta'` at azimuth `psi`.
-    fn structural_forces(&self, controls: &PitchControls, psi: f64, eta: &[f64], eta_psi: &[f64]) -> Vec<f64> {
-        let residual = self.project(&assembly::static_residual(&self.beam_at(controls, psi), &self.state(eta)));
-        let g = self.gyroscopic_at(eta, controls.at(psi).0);
+    /// The modal structural forces `Phi^T R(q) + Omega Phi^T G Phi eta'` at azimuth `psi`
+    /// and, if given, the Jacobian of `Phi^T R` (the modal tangent stiffness).
+    fn structural_forces(&self, controls: &PitchControls, psi: f64, eta: &[f64], eta_psi: &[f64], stiffness: Option<&mut Mat<f64>>) -> Vec<f64> {
+        let pitch = controls.at(psi).0;
+        let mut residual = vec![0.0; eta.len()];
+        self.residual.evaluate(eta, pitch, &mut residual, stiffness);
         let omega = self.beam.omega;
-        (0..residual.len()).map(|i| residual[i] + omega * (0..eta_psi.len()).map(|j| g[(i, j)] * eta_psi[j]).sum::<f64>()).collect()
+        let weights = std::iter::once(1.0).chain(eta.iter().copied()).chain(std::iter::once(pitch - self.beam.collective));
+        for (g, w) in self.modal_gyroscopic.iter().zip(weights) {
+            for (i, r) in residual.iter_mut().enumerate() {
+                *r += omega * w * (0..eta_psi.len()).map(|j| g[(i, j)] * eta_psi[j]).sum::<f64>();
+            }
+        }
+        residual
     }
 
-    /// The structural system without the gyroscopic matrix at `q` and azimuth `psi`.
-    fn structure(&self, controls: &PitchControls, psi: f64, q: &[f64]) -> System {
-        assembly::assemble_symmetric(&self.beam_at(controls, psi), q)
+    /// The modal aerodynamic forces `Phi^T Q_aero` at modal state `eta` with time rates
+    /// `eta_t`, from the stations' modal fields.
+    pub(crate) fn modal_aero_forces(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64]) -> Vec<f64> {
+        let mut f = vec![0.0; eta.len()];
+        for st in &self.stations {
+            let x = st.modal_values(st.reference(), eta);
+            let x_t = st.modal_values(&[0.0; KINETIC_FIELDS], eta_t);
+            let (loads, _) = self.loads_from_fields(st, op, psi, &x, &x_t);
+            let p = [loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment];
+            for (k, fk) in f.iter_mut().enumerate() {
+                *fk += st.weight * (0..KINETIC_FIELDS).map(|r| st.modal[(r, k)] * p[r]).sum::<f64>();
+            }
+        }
+        f
     }
 
     /// Generalized aerodynamic forces on all global DOFs at state `q` with rates `q_t`
@@ -217,20 +255,25 @@ impl ModalBlade {
 
     /// Section loads (blade frame, per unit span) at a station and the kinematic input used.
     pub(crate) fn station_loads(&self, st: &Station, op: &Operating, psi: f64, q: &[f64], q_t: &[f64]) -> (crate::aero::SectionLoads, SectionInput) {
-        let field = |v: &[f64], row: usize| (0..ELEMENT_DOFS).map(|i| st.fields[(row, i)] * v[assembly::global_index(st.element, i)]).sum::<f64>();
+        self.loads_from_fields(st, op, psi, &st.values(q), &st.values(q_t))
+    }
+
+    /// Section loads and kinematic input at a station from its fields `x` and their rates `x_t`.
+    pub(crate) fn loads_from_fields(&self, st: &Station, op: &Operating, psi: f64, x: &[f64; KINETIC_FIELDS], x_t: &[f64; KINETIC_FIELDS]) -> (crate::aero::SectionLoads, SectionInput) {
+        let field = |v: &[f64; KINETIC_FIELDS], row: usize| v[row];
         let (omega, radius) = (self.beam.omega, self.beam.radius);
         let tip_speed = omega * radius;
         let r = st.radius / radius;
         let (sin_p, cos_p) = psi.sin_cos();
-        let slope = field(q, 4) + self.beam.precone;
+        let slope = field(x, 4) + self.beam.precone;
         let (pitch, pitch_psi, pitch_psipsi) = op.controls.at(psi);
         let twist = self.beam.pretwist * (r - 0.75);
         let input = SectionInput {
-            ut: omega * (st.radius + field(q, 0)) + op.mu * tip_speed * sin_p + field(q_t, 1),
-            up: op.inflow.at(r, psi) * tip_speed + field(q_t, 3) + op.mu * tip_speed * cos_p * slope,
+            ut: omega * (st.radius + field(x, 0)) + op.mu * tip_speed * sin_p + field(x_t, 1),
+            up: op.inflow.at(r, psi) * tip_speed + field(x_t, 3) + op.mu * tip_speed * cos_p * slope,
             ur: op.mu * tip_speed * cos_p,
-            theta: pitch + twist + field(q, 5),
-            theta_dot: omega * pitch_psi + field(q_t, 5),
+            theta: pitch + twist + field(x, 5),
+            theta_dot: omega * pitch_psi + field(x_t, 5),
             theta_ddot: omega * omega * pitch_psipsi,
             ut_dot: op.mu * tip_speed * omega * cos_p,
             up_dot: -op.mu * tip_speed * omega * sin_p * slope,
@@ -285,16 +328,18 @@ fn gyroscopic_expansion(beam: &BeamModel, q0: &[f64], basis: &Mat<f64>) -> Vec<M
     out
 }
 
-/// Element quadrature stations outboard of the hub.
-fn stations(beam: &BeamModel) -> Vec<Station> {
+/// Element quadrature stations outboard of the hub, with their fields on the modes `basis`
+/// about the reference state `q0`.
+fn stations(beam: &BeamModel, q0: &[f64], basis: &Mat<f64>) -> Vec<Station> {
     let l = beam.element_length();
     (0..beam.elements())
         .flat_map(|e| {
-            GAUSS_4.iter().map(move |&(xi, w)| Station {
-                element: e,
-                radius: beam.hub_length + (e as f64 + xi) * l,
-                weight: w * l,
-                fields: element::kinetic_fields(xi * l, l),
+            GAUSS_4.iter().map(move |&(xi, w)| {
+                let fields = element::kinetic_fields(xi * l, l);
+                let modal = Mat::from_fn(KINETIC_FIELDS, basis.ncols(), |r, k| (0..ELEMENT_DOFS).map(|i| fields[(r, i)] * basis[(assembly::global_index(e, i), k)]).sum());
+                let mut st = Station { element: e, radius: beam.hub_length + (e as f64 + xi) * l, weight: w * l, fields, modal, reference: [0.0; KINETIC_FIELDS] };
+                st.reference = st.values(q0);
+                st
             })
         })
         .collect()
@@ -307,19 +352,11 @@ pub struct BladeProblem<'a> {
 }
 
 impl BladeProblem<'_> {
-    /// Physical state and rates from modal ones: `q`, `q_t = Omega Phi eta'`.
-    fn physical(&self, eta: &[f64], eta_psi: &[f64]) -> (Vec<f64>, Vec<f64>) {
-        let q = self.blade.state(eta);
-        let mut q_t = vec![0.0; q.len()];
-        self.blade.add_modal(&mut q_t, eta_psi, self.blade.beam.omega);
-        (q, q_t)
-    }
-
     /// The modal aerodynamic forces over Omega^2.
     fn aero_modal(&self, psi: f64, eta: &[f64], eta_psi: &[f64]) -> Vec<f64> {
-        let (q, q_t) = self.physical(eta, eta_psi);
-        let omega_sq = self.blade.beam.omega.powi(2);
-        self.blade.project(&self.blade.aero_forces(self.op, psi, &q, &q_t)).iter().map(|f| f / omega_sq).collect()
+        let omega = self.blade.beam.omega;
+        let eta_t: Vec<f64> = eta_psi.iter().map(|v| omega * v).collect();
+        self.blade.modal_aero_forces(self.op, psi, eta, &eta_t).iter().map(|f| f / (omega * omega)).collect()
     }
 }
 
@@ -333,7 +370,7 @@ impl SecondOrderSystem for BladeProblem<'_> {
     }
 
     fn force(&self, psi: f64, eta: &[f64], eta_psi: &[f64], out: &mut [f64]) {
-        let structural = self.blade.structural_forces(&self.op.controls, psi, eta, eta_psi);
+        let structural = self.blade.structural_forces(&self.op.controls, psi, eta, eta_psi, None);
         let aero = self.aero_modal(psi, eta, eta_psi);
         let omega_sq = self.blade.beam.omega.powi(2);
         for k in 0..out.len() {
@@ -341,16 +378,14 @@ impl SecondOrderSystem for BladeProblem<'_> {
         }
     }
 
-    /// Structural part exact from the tangent stiffness and the gyroscopic matrix; the
+    /// Structural part from the modal residual's own Jacobian and the gyroscopic matrix; the
     /// aerodynamic part by central differences of the aerodynamic forces alone.
     fn force_jacobian(&self, psi: f64, eta: &[f64], eta_psi: &[f64], d_eta: &mut Mat<f64>, d_rate: &mut Mat<f64>) {
-        let q = self.blade.state(eta);
-        let sys = self.blade.structure(&self.op.controls, psi, &q);
-        let basis = &self.blade.basis;
-        let omega = self.blade.beam.omega;
-        let k = basis.transpose() * &sys.stiffness * basis;
-        let g = self.blade.gyroscopic_at(eta, self.op.controls.at(psi).0);
         let n = self.dofs();
+        let mut k = Mat::<f64>::zeros(n, n);
+        self.blade.structural_forces(&self.op.controls, psi, eta, eta_psi, Some(&mut k));
+        let omega = self.blade.beam.omega;
+        let g = self.blade.gyroscopic_at(eta, self.op.controls.at(psi).0);
         for i in 0..n {
             for j in 0..n {
                 // d(G(eta) eta')/d eta_j = G eta' + (dG/d eta_j) eta'.

@@ -14,10 +14,9 @@
 
 use nalgebra::Vector3;
 
-use super::blade::{ModalBlade, Operating};
+use super::blade::{ModalBlade, Operating, Station};
 use super::fet::{PeriodicResponse, SecondOrderSystem};
-use crate::beam::assembly;
-use crate::beam::element::ELEMENT_DOFS;
+use crate::beam::element::KINETIC_FIELDS;
 use crate::loads::hub::{self, BladeRootLoads, HubLoads};
 
 /// The kinematic state of the blade at one azimuth: physical displacements, rates and
@@ -56,28 +55,41 @@ impl ModalBlade {
     /// Root loads the blade exerts on the hub (blade frame, at the elastic root) by force
     /// summation.
     pub fn root_loads(&self, op: &Operating, state: &BladeState, psi: f64) -> BladeRootLoads {
+        self.root_loads_from_fields(op, psi, |st| [st.values(&state.q), st.values(&state.q_t), st.values(&state.q_tt)])
+    }
+
+    /// [`Self::root_loads`] of the modal state `eta` with time rates `eta_t` and accelerations
+    /// `eta_tt`, from the stations' modal fields.
+    pub fn modal_root_loads(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], eta_tt: &[f64]) -> BladeRootLoads {
+        let zero = [0.0; KINETIC_FIELDS];
+        self.root_loads_from_fields(op, psi, |st| [st.modal_values(st.reference(), eta), st.modal_values(&zero, eta_t), st.modal_values(&zero, eta_tt)])
+    }
+
+    /// Root loads by force summation from the fields `[u_e, v, v_b', w, w_b', phi]` of the
+    /// displacements, rates and accelerations at each station.
+    fn root_loads_from_fields(&self, op: &Operating, psi: f64, fields: impl Fn(&Station) -> [[f64; KINETIC_FIELDS]; 3]) -> BladeRootLoads {
         let omega = self.beam.omega;
         let root = Vector3::new(self.beam.hub_length, 0.0, 0.0);
         let (pitch, _, pitch_psipsi) = op.controls.at(psi);
         let mut force = Vector3::zeros();
         let mut moment = Vector3::zeros();
         for st in &self.stations {
-            let field = |v: &[f64], row: usize| (0..ELEMENT_DOFS).map(|i| st.fields[(row, i)] * v[assembly::global_index(st.element, i)]).sum::<f64>();
-            let (u, v, w, phi) = (field(&state.q, 0), field(&state.q, 1), field(&state.q, 3), field(&state.q, 5));
-            let (u_t, v_t) = (field(&state.q_t, 0), field(&state.q_t, 1));
+            let [x_q, x_t, x_tt] = fields(st);
+            let (u, v, w, phi) = (x_q[0], x_q[1], x_q[3], x_q[5]);
+            let (u_t, v_t) = (x_t[0], x_t[1]);
             let section = &self.beam.sections[st.element];
             let m = section.inertia.mass_per_length;
             let x = st.radius + u;
             let a = Vector3::new(
-                field(&state.q_tt, 0) - 2.0 * omega * v_t - omega * omega * x,
-                field(&state.q_tt, 1) + 2.0 * omega * u_t - omega * omega * v,
-                field(&state.q_tt, 3),
+                x_tt[0] - 2.0 * omega * v_t - omega * omega * x,
+                x_tt[1] + 2.0 * omega * u_t - omega * omega * v,
+                x_tt[3],
             );
-            let (aero, _) = self.station_loads(st, op, psi, &state.q, &state.q_t);
+            let (aero, _) = self.loads_from_fields(st, op, psi, &x_q, &x_t);
             let p = aero.force - m * a;
             let theta = pitch + self.beam.pretwist * (st.radius / self.beam.radius - 0.75) + phi;
             let (km1, km2) = (section.inertia.km1, section.inertia.km2);
-            let theta_tt = omega * omega * pitch_psipsi + field(&state.q_tt, 5);
+            let theta_tt = omega * omega * pitch_psipsi + x_tt[5];
             let torsion = aero.moment - m * (km1 * km1 + km2 * km2) * theta_tt - m * omega * omega * (km2 * km2 - km1 * km1) * theta.sin() * theta.cos();
             let arm = Vector3::new(x, v, w) - root;
             force += st.weight * p;
