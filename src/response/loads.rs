@@ -55,24 +55,23 @@ impl ModalBlade {
     /// Root loads the blade exerts on the hub (blade frame, at the elastic root) by force
     /// summation.
     pub fn root_loads(&self, op: &Operating, state: &BladeState, psi: f64) -> BladeRootLoads {
-        self.root_loads_from_fields(op, psi, |st| [st.values(&state.q), st.values(&state.q_t), st.values(&state.q_tt)])
+        self.root_loads_from_fields(op, psi, |st| [st.values(&state.q), st.values(&state.q_t), st.values(&state.q_tt)]).0
     }
 
     /// [`Self::root_loads`] of the modal state `eta` with time rates `eta_t` and accelerations
-    /// `eta_tt`, from the stations' modal fields.
-    pub fn modal_root_loads(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], eta_tt: &[f64]) -> BladeRootLoads {
+    /// `eta_tt`, from the stations' modal fields, and their aerodynamic part alone.
+    pub fn modal_root_loads(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], eta_tt: &[f64]) -> (BladeRootLoads, BladeRootLoads) {
         let zero = [0.0; KINETIC_FIELDS];
         self.root_loads_from_fields(op, psi, |st| [st.modal_values(st.reference(), eta), st.modal_values(&zero, eta_t), st.modal_values(&zero, eta_tt)])
     }
 
     /// Root loads by force summation from the fields `[u_e, v, v_b', w, w_b', phi]` of the
-    /// displacements, rates and accelerations at each station.
-    fn root_loads_from_fields(&self, op: &Operating, psi: f64, fields: impl Fn(&Station) -> [[f64; KINETIC_FIELDS]; 3]) -> BladeRootLoads {
+    /// displacements, rates and accelerations at each station: (all loads, the aerodynamic part).
+    fn root_loads_from_fields(&self, op: &Operating, psi: f64, fields: impl Fn(&Station) -> [[f64; KINETIC_FIELDS]; 3]) -> (BladeRootLoads, BladeRootLoads) {
         let omega = self.beam.omega;
         let root = Vector3::new(self.beam.hub_length, 0.0, 0.0);
         let (pitch, _, pitch_psipsi) = op.controls.at(psi);
-        let mut force = Vector3::zeros();
-        let mut moment = Vector3::zeros();
+        let (mut total, mut aerodynamic) = (BladeRootLoads::default(), BladeRootLoads::default());
         for st in &self.stations {
             let [x_q, x_t, x_tt] = fields(st);
             let (u, v, w, phi) = (x_q[0], x_q[1], x_q[3], x_q[5]);
@@ -92,10 +91,12 @@ impl ModalBlade {
             let theta_tt = omega * omega * pitch_psipsi + x_tt[5];
             let torsion = aero.moment - m * (km1 * km1 + km2 * km2) * theta_tt - m * omega * omega * (km2 * km2 - km1 * km1) * theta.sin() * theta.cos();
             let arm = Vector3::new(x, v, w) - root;
-            force += st.weight * p;
-            moment += st.weight * (arm.cross(&p) + Vector3::new(torsion, 0.0, 0.0));
+            total.force += st.weight * p;
+            total.moment += st.weight * (arm.cross(&p) + Vector3::new(torsion, 0.0, 0.0));
+            aerodynamic.force += st.weight * aero.force;
+            aerodynamic.moment += st.weight * (arm.cross(&aero.force) + Vector3::new(aero.moment, 0.0, 0.0));
         }
-        BladeRootLoads { force, moment }
+        (total, aerodynamic)
     }
 
     /// Hub loads in H at the hub centre of `blades` identical blades, the reference blade at

@@ -14,7 +14,6 @@ use crate::inflow::{DreesInflow, PittPetersInput, PittPetersState, pitt_peters};
 use crate::loads::hub::{self, BladeRootLoads, HubLoads};
 use crate::response::blade::{InflowField, ModalBlade, Operating, PitchControls};
 use crate::response::fet::SecondOrderSystem;
-use crate::response::loads::BladeState;
 use crate::trim::coupled::{TrimProblem, TrimSolution};
 
 /// Mean induced inflow ratio a start from rest begins with: the Pitt-Peters mass flow needs
@@ -60,7 +59,7 @@ pub struct Rotor {
 }
 
 /// Everything the derivatives give at one state: per blade the modal accelerations (1/s^2),
-/// the hub loads of all blades (the inflow's forcing) and the inflow rates (1/s).
+/// the hub loads of all blades and the inflow rates (1/s).
 struct Evaluation {
     accelerations: Vec<Vec<f64>>,
     hub: HubLoads,
@@ -354,7 +353,7 @@ impl Rotor {
         let op = self.operating(&inflow)?;
         let problem = blade.problem(&op);
         let psi = x[self.inflow_offset() + 3];
-        let mut hub = HubLoads::default();
+        let (mut hub, mut aerodynamic) = (HubLoads::default(), HubLoads::default());
         let mut accelerations = Vec::with_capacity(model.blades);
         let mut f = vec![0.0; n];
         for m in 0..model.blades {
@@ -368,33 +367,31 @@ impl Rotor {
                 f[k] += 2.0 * hub_rate * model.gyroscopic_flap[k] / omega;
             }
             let accel: Vec<f64> = (0..n).map(|i| -omega * omega * (0..n).map(|j| model.mass_inverse[(i, j)] * f[j]).sum::<f64>()).collect();
-            let root = self.root_loads(&op, psi_m, eta, eta_t, &accel);
+            let (root, root_aerodynamic) = self.root_loads(&op, psi_m, eta, eta_t, &accel);
             hub = hub + hub::blade_contribution(&root, psi_m, blade.beam.precone, blade.beam.hub_length);
+            aerodynamic = aerodynamic + hub::blade_contribution(&root_aerodynamic, psi_m, blade.beam.precone, blade.beam.hub_length);
             accelerations.push(accel);
         }
-        let inflow_rate = self.inflow_rate(&inflow, &hub)?;
+        let inflow_rate = self.inflow_rate(&inflow, &aerodynamic)?;
         Ok(Evaluation { accelerations, hub, inflow_rate })
     }
 
-    /// Root loads of one blade by force summation, with the inertia load of the hub rates.
-    fn root_loads(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], eta_tt: &[f64]) -> BladeRootLoads {
-        let blade = &self.model.blade;
-        let q = blade.state(eta);
-        let mut q_t = vec![0.0; q.len()];
-        blade.add_modal(&mut q_t, eta_t, 1.0);
-        let mut q_tt = vec![0.0; q.len()];
-        blade.add_modal(&mut q_tt, eta_tt, 1.0);
-        let mut loads = blade.root_loads(op, &BladeState { q, q_t, q_tt }, psi);
+    /// Root loads of one blade by force summation, with the inertia load of the hub rates, and
+    /// their aerodynamic part.
+    fn root_loads(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], eta_tt: &[f64]) -> (BladeRootLoads, BladeRootLoads) {
+        let (mut loads, aerodynamic) = self.model.blade.modal_root_loads(op, psi, eta, eta_t, eta_tt);
         let (first, second) = self.model.mass_moments;
         let scale = 2.0 * self.model.omega() * self.hub_rate_along(psi);
         loads.force.z -= scale * first;
         loads.moment.y += scale * second;
-        loads
+        (loads, aerodynamic)
     }
 
-    /// `dlambda/dt`: Pitt-Peters driven by the hub loads' C_T and moments; Drees: the mean
-    /// state alone, `M_0 dlambda0/dpsi = C_T - 2 V_T lambda0` (momentum with apparent mass).
-    fn inflow_rate(&self, inflow: &PittPetersState, hub: &HubLoads) -> Result<[f64; 3], String> {
+    /// `dlambda/dt`: Pitt-Peters driven by the aerodynamic thrust and moments at the hub
+    /// `aerodynamic`; Drees: the mean state alone, `M_0 dlambda0/dpsi = C_T - 2 V_T lambda0`
+    /// (momentum with apparent mass).
+    fn inflow_rate(&self, inflow: &PittPetersState, aerodynamic: &HubLoads) -> Result<[f64; 3], String> {
+        let hub = aerodynamic;
         let (mu, lambda_free) = self.free_stream();
         let scale = self.model.force_scale;
         let radius = self.model.blade.beam.radius;
