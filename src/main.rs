@@ -32,6 +32,10 @@ enum Command {
     Fan(cli::modes::FanArgs),
     /// Coupled propulsive trim with the elastic blades: controls, power, response, loads.
     Trim(cli::trim::TrimArgs),
+    /// March the rotor in time with an input time series and log the run to MCAP.
+    Simulate(cli::simulate::SimulateArgs),
+    /// Drive the model of a `simulate` log again and report the deviation per channel.
+    Replay(cli::replay::ReplayArgs),
 }
 
 fn main() -> ExitCode {
@@ -43,6 +47,8 @@ fn main() -> ExitCode {
         Command::Modes(args) => cli::modes::run_modes(&args),
         Command::Fan(args) => cli::modes::run_fan(&args),
         Command::Trim(args) => cli::trim::run(&args),
+        Command::Simulate(args) => cli::simulate::run(&args),
+        Command::Replay(args) => cli::replay::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

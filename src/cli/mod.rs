@@ -4,7 +4,9 @@ pub mod cases;
 pub mod figures;
 pub mod modes;
 pub mod paper;
+pub mod replay;
 pub mod section;
+pub mod simulate;
 pub mod trim;
 pub mod validate;
 

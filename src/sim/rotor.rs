@@ -154,7 +154,7 @@ impl Rotor {
         self.time = 0.0;
         let omega = self.model.omega();
         for m in 0..self.model.blades {
-            let (eta, eta_psi) = trim.response.at(self.blade_azimuth(0.0, m));
+            let (eta, eta_psi) = trim.response.at(self.azimuth_of(0.0, m));
             let o = 2 * n * m;
             self.x[o..o + n].copy_from_slice(&eta);
             for k in 0..n {
@@ -277,13 +277,23 @@ impl Rotor {
         &self.x[2 * n * blade..2 * n * blade + n]
     }
 
+    /// Rotor speed Omega (rad/s).
+    pub fn omega(&self) -> f64 {
+        self.model.omega()
+    }
+
+    /// Azimuth of blade `blade` (from 0) in `[0, 2 pi)` (rad): blade 1's plus `2 pi blade / N`.
+    pub fn blade_azimuth(&self, blade: usize) -> f64 {
+        self.azimuth_of(self.x[self.inflow_offset() + 3], blade).rem_euclid(TAU)
+    }
+
     /// Index of `lambda0` in the state.
     fn inflow_offset(&self) -> usize {
         2 * self.model.blade.mode_count() * self.model.blades
     }
 
     /// Azimuth of blade `m` when blade 1 is at `psi`.
-    fn blade_azimuth(&self, psi: f64, m: usize) -> f64 {
+    fn azimuth_of(&self, psi: f64, m: usize) -> f64 {
         psi + TAU * m as f64 / self.model.blades as f64
     }
 
@@ -357,7 +367,7 @@ impl Rotor {
         let mut accelerations = Vec::with_capacity(model.blades);
         let mut f = vec![0.0; n];
         for m in 0..model.blades {
-            let psi_m = self.blade_azimuth(psi, m);
+            let psi_m = self.azimuth_of(psi, m);
             let o = 2 * n * m;
             let (eta, eta_t) = (&x[o..o + n], &x[o + n..o + 2 * n]);
             let eta_psi: Vec<f64> = eta_t.iter().map(|v| v / omega).collect();

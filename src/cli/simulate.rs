@@ -1,0 +1,281 @@
+//! `flexrotor simulate <case> --duration T --log run.mcap`: the time-marching rotor driven by an
+//! input time series, logged to MCAP (docs/logging.md). The run is described completely by the
+//! log's metadata, case attachment and `/inputs` channel, so that `flexrotor replay` can drive
+//! the same model again.
+
+use std::collections::BTreeMap;
+use std::io::{Seek, Write};
+use std::path::{Path, PathBuf};
+
+use flexrotor::case::{BUILTIN_CASES, Case};
+use flexrotor::log::{self, LogOptions, RunInfo, RunLogger};
+use flexrotor::sim::{InflowModel, Rotor, RotorInputs, SimOptions};
+use flexrotor::trim::coupled::TrimProblem;
+use flexrotor::trim::solver::NewtonOptions;
+
+use super::CommandResult;
+
+/// Arguments of `flexrotor simulate`.
+#[derive(clap::Args)]
+pub struct SimulateArgs {
+    /// A built-in rotor case (see `flexrotor cases`) or a case file.
+    case: String,
+    /// Simulated time (s).
+    #[arg(long)]
+    duration: f64,
+    /// Input time series: a CSV file with a `time` column (s) and any of the columns theta0,
+    /// theta1c, theta1s, alpha_s, phi_s (rad), airspeed (m/s), p_hub, q_hub (rad/s), linearly
+    /// interpolated; inputs not given keep the trim's values.
+    #[arg(long)]
+    inputs: Option<PathBuf>,
+    /// Start on the trimmed periodic response (`trim`) or with the blades at rest (`rest`).
+    #[arg(long, value_enum, default_value_t = Start::Trim)]
+    start: Start,
+    /// Advance ratio of the trim that gives the starting state and the default inputs.
+    #[arg(long, default_value_t = 0.35)]
+    mu: f64,
+    /// Inflow model.
+    #[arg(long, value_enum, default_value_t = Inflow::PittPeters)]
+    inflow: Inflow,
+    /// Air density (kg/m^3).
+    #[arg(long, default_value_t = 1.225)]
+    density: f64,
+    /// Number of blade modes.
+    #[arg(long, default_value_t = 8)]
+    modes: usize,
+    /// The MCAP log to write.
+    #[arg(long)]
+    log: PathBuf,
+    /// Simulated time between logged samples (s); the inputs are sampled at these times and
+    /// held in between.
+    #[arg(long, default_value_t = DEFAULT_LOG_INTERVAL)]
+    log_interval: f64,
+}
+
+/// The default log interval (s): about 9 azimuth steps of the baseline rotor (23 deg).
+pub const DEFAULT_LOG_INTERVAL: f64 = 0.01;
+
+/// How a run starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Start {
+    /// On the trimmed periodic response.
+    Trim,
+    /// Blades at rest at the reference equilibrium.
+    Rest,
+}
+
+/// The inflow model on the command line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Inflow {
+    /// Drees' distribution, momentum mean inflow with apparent mass.
+    Drees,
+    /// Three-state Pitt-Peters dynamic inflow.
+    PittPeters,
+}
+
+/// Everything that defines a run; written to the log's metadata and read back by replay.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Run {
+    pub(crate) options: SimOptions,
+    pub(crate) start: Start,
+    pub(crate) mu: f64,
+    pub(crate) duration: f64,
+    pub(crate) log_interval: f64,
+}
+
+impl Run {
+    /// The metadata options (floats in Rust's shortest round-trip form).
+    pub(crate) fn info(&self, case_name: &str, case_text: &str) -> RunInfo {
+        let o = &self.options;
+        RunInfo::new(case_name, case_text)
+            .option("modes", o.modes)
+            .option("aero", "quasi-steady")
+            .option("inflow", if o.inflow == InflowModel::Drees { "drees" } else { "pitt-peters" })
+            .option("azimuth_step", o.azimuth_step)
+            .option("density", o.density)
+            .option("start", if self.start == Start::Trim { "trim" } else { "rest" })
+            .option("mu", self.mu)
+            .option("duration", self.duration)
+            .option("log_interval", self.log_interval)
+            .build(option_env!("FLEXROTOR_BUILD").unwrap_or("unknown"))
+    }
+
+    /// The run of a log's metadata options.
+    pub(crate) fn from_options(file: &str, options: &BTreeMap<String, String>) -> Result<Self, String> {
+        let get = |key: &str| options.get(key).ok_or_else(|| format!("{file}: the log's metadata has no option `{key}`"));
+        let number = |key: &str| -> Result<f64, String> { get(key)?.parse().map_err(|_| format!("{file}: metadata option `{key}` = `{}` is not a number", options[key])) };
+        let inflow = match get("inflow")?.as_str() {
+            "drees" => InflowModel::Drees,
+            "pitt-peters" => InflowModel::PittPeters,
+            other => return Err(format!("{file}: metadata option `inflow` = `{other}` is not drees or pitt-peters")),
+        };
+        let start = match get("start")?.as_str() {
+            "trim" => Start::Trim,
+            "rest" => Start::Rest,
+            other => return Err(format!("{file}: metadata option `start` = `{other}` is not trim or rest")),
+        };
+        let modes = get("modes")?.parse().map_err(|_| format!("{file}: metadata option `modes` = `{}` is not a count", options["modes"]))?;
+        let options = SimOptions { modes, inflow, azimuth_step: number("azimuth_step")?, density: number("density")?, ..SimOptions::default() };
+        Ok(Self { options, start, mu: number("mu")?, duration: number("duration")?, log_interval: number("log_interval")? })
+    }
+
+    /// The rotor at its start and the inputs the trim gives (the defaults of the series).
+    pub(crate) fn start(&self, case: &Case) -> Result<(Rotor, RotorInputs), Box<dyn std::error::Error>> {
+        let mut rotor = Rotor::new(case, &self.options)?;
+        let problem = TrimProblem::new(case, self.mu, self.options.density, self.options.modes)?;
+        eprintln!("trimming {} at mu = {} ...", case.name, self.mu);
+        let trim = problem.solve(&NewtonOptions { tolerance: 1e-8, ..NewtonOptions::default() })?;
+        rotor.start_from_trim(&trim)?;
+        let trimmed = *rotor.inputs();
+        if self.start == Start::Rest {
+            rotor.start_from_rest();
+        }
+        Ok((rotor, trimmed))
+    }
+
+    /// Number of logged samples: one at t = 0 and one at the end of each interval.
+    pub(crate) fn samples(&self) -> usize {
+        (self.duration / self.log_interval).round() as usize + 1
+    }
+
+    /// Marches the run: at sample `k` (time `k * log_interval`) the inputs become
+    /// `inputs(k, t)`, `sample(k, rotor)` is called, and the rotor advances one interval.
+    pub(crate) fn march(&self, rotor: &mut Rotor, mut inputs: impl FnMut(usize, f64) -> Result<RotorInputs, String>, mut sample: impl FnMut(usize, &Rotor) -> Result<(), Box<dyn std::error::Error>>) -> CommandResult {
+        let samples = self.samples();
+        for k in 0..samples {
+            let t = k as f64 * self.log_interval;
+            rotor.set_inputs(&inputs(k, t)?)?;
+            sample(k, rotor)?;
+            if k + 1 < samples {
+                rotor.advance(self.log_interval)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Logs one sample of the rotor: inputs, hub loads, rotor state, blades, frames.
+pub(crate) fn log_sample<W: Write + Seek>(logger: &mut RunLogger<W>, t: f64, rotor: &Rotor) -> Result<(), log::LogError> {
+    let o = rotor.outputs();
+    let i = rotor.inputs();
+    let omega = rotor.omega();
+    logger.log(log::TOPIC_INPUTS, t, &log::Inputs { theta0: i.theta0, theta1c: i.theta1c, theta1s: i.theta1s, alpha_s: i.alpha_s, phi_s: i.phi_s, airspeed: i.airspeed, p_hub: i.p_hub, q_hub: i.q_hub, omega })?;
+    let h = &o.hub;
+    logger.log(log::TOPIC_HUB_LOADS, t, &log::HubLoads { fx: h.force.x, fy: h.force.y, fz: h.force.z, mx: h.moment.x, my: h.moment.y, mz: h.moment.z })?;
+    let inflow = log::Inflow { lambda0: o.inflow[0], lambda1c: o.inflow[1], lambda1s: o.inflow[2] };
+    logger.log(log::TOPIC_ROTOR, t, &log::RotorState { ct: o.ct, power: o.power, torque: o.torque, inflow })?;
+    let azimuths: Vec<f64> = (0..o.tip.len()).map(|m| rotor.blade_azimuth(m)).collect();
+    let blade = o
+        .tip
+        .iter()
+        .enumerate()
+        .map(|(m, tip)| log::BladeState { azimuth: azimuths[m], tip_flap: tip.flap, tip_lag: -tip.lag, tip_twist: tip.twist, modal: rotor.modal_coordinates(m).to_vec() })
+        .collect();
+    logger.log(log::TOPIC_BLADES, t, &log::Blades { blade })?;
+    logger.log_frames(t, &azimuths)
+}
+
+/// The case file text of a case: the built-in text or the file's.
+pub(crate) fn case_text(case: &Case) -> Result<String, Box<dyn std::error::Error>> {
+    match case.origin.strip_prefix("built-in:") {
+        Some(name) => Ok(BUILTIN_CASES.iter().find(|c| c.name == name).map(|c| c.text.to_string()).ok_or("unknown built-in case")?),
+        None => Ok(std::fs::read_to_string(&case.origin).map_err(|e| format!("{}: {e}", case.origin))?),
+    }
+}
+
+/// Runs `flexrotor simulate`.
+pub fn run(args: &SimulateArgs) -> CommandResult {
+    if !(args.duration.is_finite() && args.duration > 0.0) {
+        return Err(format!("--duration {} must be a positive number of seconds", args.duration).into());
+    }
+    if !(args.log_interval.is_finite() && args.log_interval > 0.0 && args.log_interval <= args.duration) {
+        return Err(format!("--log-interval {} must be positive and at most the duration", args.log_interval).into());
+    }
+    let case = Case::resolve(&args.case)?;
+    let inflow = if args.inflow == Inflow::Drees { InflowModel::Drees } else { InflowModel::PittPeters };
+    let run = Run { options: SimOptions { modes: args.modes, inflow, density: args.density, ..SimOptions::default() }, start: args.start, mu: args.mu, duration: args.duration, log_interval: args.log_interval };
+    let series = args.inputs.as_deref().map(InputSeries::read).transpose()?;
+    let (mut rotor, trimmed) = run.start(&case)?;
+    let mut logger = RunLogger::create(&args.log, &run.info(&args.case, &case_text(&case)?), LogOptions::default())?;
+    let samples = run.samples();
+    let clock = std::time::Instant::now();
+    run.march(
+        &mut rotor,
+        |_, t| Ok(series.as_ref().map_or(trimmed, |s| s.at(t, &trimmed))),
+        |k, rotor| {
+            log_sample(&mut logger, k as f64 * run.log_interval, rotor)?;
+            if k % (samples / 10).max(1) == 0 {
+                eprintln!("t = {:.3} s of {} s ({:.1} s wall)", rotor.time(), run.duration, clock.elapsed().as_secs_f64());
+            }
+            Ok(())
+        },
+    )?;
+    let (summary, _) = logger.finish()?;
+    eprintln!("wrote {} messages on {} channels to {}", summary.messages, summary.channels, args.log.display());
+    Ok(())
+}
+
+/// A time series of inputs read from CSV, linearly interpolated, held beyond its ends.
+pub(crate) struct InputSeries {
+    /// Column names other than `time`, each one of [`RotorInputs::FIELDS`].
+    columns: Vec<&'static str>,
+    /// Rows: time and the columns' values.
+    rows: Vec<(f64, Vec<f64>)>,
+}
+
+impl InputSeries {
+    /// Reads the CSV file; errors name the file, line and column.
+    pub(crate) fn read(path: &Path) -> Result<Self, String> {
+        let file = path.display();
+        let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: cannot read the inputs: {e}"))?;
+        let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
+        let (_, header) = lines.next().ok_or_else(|| format!("{file}: empty, expected a header line with `time`"))?;
+        let names: Vec<&str> = header.split(',').map(str::trim).collect();
+        let time_column = names.iter().position(|n| *n == "time").ok_or_else(|| format!("{file}: line 1: no `time` column (columns: {header})"))?;
+        let mut columns = Vec::new();
+        for (i, name) in names.iter().enumerate().filter(|&(i, _)| i != time_column) {
+            let field = RotorInputs::FIELDS.iter().find(|f| *f == name).ok_or_else(|| format!("{file}: line 1, column {}: unknown input `{name}` (known: time, {})", i + 1, RotorInputs::FIELDS.join(", ")))?;
+            columns.push(*field);
+        }
+        let mut rows: Vec<(f64, Vec<f64>)> = Vec::new();
+        for (index, line) in lines {
+            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+            if cells.len() != names.len() {
+                return Err(format!("{file}: line {}: {} values, the header has {}", index + 1, cells.len(), names.len()));
+            }
+            let mut values = Vec::with_capacity(cells.len());
+            for (c, cell) in cells.iter().enumerate() {
+                let v: f64 = cell.parse().ok().filter(|v: &f64| v.is_finite()).ok_or_else(|| format!("{file}: line {}, column {} (`{}`): `{cell}` is not a finite number", index + 1, c + 1, names[c]))?;
+                values.push(v);
+            }
+            let t = values.remove(time_column);
+            if rows.last().is_some_and(|(last, _)| t <= *last) {
+                return Err(format!("{file}: line {}, column {} (`time`): {t} does not increase", index + 1, time_column + 1));
+            }
+            rows.push((t, values));
+        }
+        if rows.is_empty() {
+            return Err(format!("{file}: no rows after the header"));
+        }
+        Ok(Self { columns, rows })
+    }
+
+    /// The inputs at time `t`: `base` with the series' columns interpolated.
+    pub(crate) fn at(&self, t: f64, base: &RotorInputs) -> RotorInputs {
+        let after = self.rows.partition_point(|(time, _)| *time <= t);
+        let value = |c: usize| match after {
+            0 => self.rows[0].1[c],
+            n if n == self.rows.len() => self.rows[n - 1].1[c],
+            n => {
+                let ((t0, v0), (t1, v1)) = (&self.rows[n - 1], &self.rows[n]);
+                v0[c] + (v1[c] - v0[c]) * (t - t0) / (t1 - t0)
+            }
+        };
+        let mut values = base.to_array();
+        for (c, name) in self.columns.iter().enumerate() {
+            let field = RotorInputs::FIELDS.iter().position(|f| f == name).expect("columns are input fields");
+            values[field] = value(c);
+        }
+        RotorInputs::from_array(values)
+    }
+}
