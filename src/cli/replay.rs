@@ -9,7 +9,7 @@ use flexrotor::log::{self, LogOptions, RunLog, RunLogger};
 use flexrotor::sim::RotorInputs;
 
 use super::CommandResult;
-use super::simulate::{Run, log_sample};
+use super::simulate::Run;
 
 /// Arguments of `flexrotor replay`.
 #[derive(clap::Args)]
@@ -50,7 +50,7 @@ pub fn run(args: &ReplayArgs) -> CommandResult {
     }
     let (mut rotor, _) = run.start(&case)?;
     let mut logger = RunLogger::new(std::io::Cursor::new(Vec::new()), "replay", &run.info(&metadata.case_name, case_text), LogOptions::default())?;
-    run.march(&mut rotor, |k, _| Ok(inputs[k]), |k, rotor| Ok(log_sample(&mut logger, k as f64 * run.log_interval, rotor)?))?;
+    run.march(&mut rotor, |k, _| Ok(inputs[k]), |k, rotor| Ok(log::log_rotor(&mut logger, k as f64 * run.log_interval, rotor)?))?;
     let (_, out) = logger.finish()?;
     let replayed = RunLog::from_bytes("replay", out.into_inner())?;
     let comparison = log::compare_logs(&original, &replayed)?;

@@ -4,7 +4,6 @@
 //! the same model again.
 
 use std::collections::BTreeMap;
-use std::io::{Seek, Write};
 use std::path::{Path, PathBuf};
 
 use flexrotor::case::{BUILTIN_CASES, Case};
@@ -154,27 +153,6 @@ impl Run {
     }
 }
 
-/// Logs one sample of the rotor: inputs, hub loads, rotor state, blades, frames.
-pub(crate) fn log_sample<W: Write + Seek>(logger: &mut RunLogger<W>, t: f64, rotor: &Rotor) -> Result<(), log::LogError> {
-    let o = rotor.outputs();
-    let i = rotor.inputs();
-    let omega = rotor.omega();
-    logger.log(log::TOPIC_INPUTS, t, &log::Inputs { theta0: i.theta0, theta1c: i.theta1c, theta1s: i.theta1s, alpha_s: i.alpha_s, phi_s: i.phi_s, airspeed: i.airspeed, p_hub: i.p_hub, q_hub: i.q_hub, omega })?;
-    let h = &o.hub;
-    logger.log(log::TOPIC_HUB_LOADS, t, &log::HubLoads { fx: h.force.x, fy: h.force.y, fz: h.force.z, mx: h.moment.x, my: h.moment.y, mz: h.moment.z })?;
-    let inflow = log::Inflow { lambda0: o.inflow[0], lambda1c: o.inflow[1], lambda1s: o.inflow[2] };
-    logger.log(log::TOPIC_ROTOR, t, &log::RotorState { ct: o.ct, power: o.power, torque: o.torque, inflow })?;
-    let azimuths: Vec<f64> = (0..o.tip.len()).map(|m| rotor.blade_azimuth(m)).collect();
-    let blade = o
-        .tip
-        .iter()
-        .enumerate()
-        .map(|(m, tip)| log::BladeState { azimuth: azimuths[m], tip_flap: tip.flap, tip_lag: -tip.lag, tip_twist: tip.twist, modal: rotor.modal_coordinates(m).to_vec() })
-        .collect();
-    logger.log(log::TOPIC_BLADES, t, &log::Blades { blade })?;
-    logger.log_frames(t, &azimuths)
-}
-
 /// The case file text of a case: the built-in text or the file's.
 pub(crate) fn case_text(case: &Case) -> Result<String, Box<dyn std::error::Error>> {
     match case.origin.strip_prefix("built-in:") {
@@ -203,7 +181,7 @@ pub fn run(args: &SimulateArgs) -> CommandResult {
         &mut rotor,
         |_, t| Ok(series.as_ref().map_or(trimmed, |s| s.at(t, &trimmed))),
         |k, rotor| {
-            log_sample(&mut logger, k as f64 * run.log_interval, rotor)?;
+            log::log_rotor(&mut logger, k as f64 * run.log_interval, rotor)?;
             if k % (samples / 10).max(1) == 0 {
                 eprintln!("t = {:.3} s of {} s ({:.1} s wall)", rotor.time(), run.duration, clock.elapsed().as_secs_f64());
             }

@@ -1,0 +1,57 @@
+//! The time-marching rotor: one revolution of the paper's baseline (8 modes, quasi-steady aero,
+//! Pitt-Peters inflow, 4 blades, the default 2.5 deg azimuth step) from its mu = 0.35 trim,
+//! without and with MCAP logging at the CLI's default interval (0.01 s), single thread. The
+//! real-time factor (simulated seconds per wall second) is one revolution's period (0.157 s)
+//! over the time per iteration; it is also printed from a timed 5-revolution run.
+
+use std::f64::consts::TAU;
+use std::io::Cursor;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use flexrotor::case::Case;
+use flexrotor::log::{LogOptions, RunInfo, RunLogger, log_rotor};
+use flexrotor::sim::{Rotor, SimOptions};
+use flexrotor::trim::coupled::TrimProblem;
+use flexrotor::trim::solver::NewtonOptions;
+
+/// The CLI's default log interval (s).
+const LOG_INTERVAL: f64 = 0.01;
+
+fn sim(c: &mut Criterion) {
+    let case = Case::resolve("baseline").unwrap();
+    let trim = TrimProblem::new(&case, 0.35, 1.225, 8).unwrap().solve(&NewtonOptions { tolerance: 1e-8, ..NewtonOptions::default() }).unwrap();
+    let options = SimOptions::default();
+    let mut start = Rotor::new(&case, &options).unwrap();
+    start.start_from_trim(&trim).unwrap();
+    let period = TAU / start.omega();
+    let mut timed = start.clone();
+    let clock = std::time::Instant::now();
+    timed.advance(5.0 * period).unwrap();
+    let factor = 5.0 * period / clock.elapsed().as_secs_f64();
+    eprintln!("azimuth step {:.3} deg: {factor:.1} simulated seconds per wall second", options.azimuth_step.to_degrees());
+    let mut group = c.benchmark_group("sim");
+    group.sample_size(10);
+    group.bench_function("one revolution, baseline, QS + Pitt-Peters, 8 modes, 4 blades", |b| {
+        b.iter(|| {
+            let mut rotor = start.clone();
+            rotor.advance(period).unwrap();
+            rotor
+        })
+    });
+    group.bench_function("one revolution, logged every 0.01 s", |b| {
+        b.iter(|| {
+            let mut rotor = start.clone();
+            let mut logger = RunLogger::new(Cursor::new(Vec::new()), "bench", &RunInfo::new("baseline", ""), LogOptions::default()).unwrap();
+            let samples = (period / LOG_INTERVAL).round() as usize;
+            for k in 0..samples {
+                log_rotor(&mut logger, k as f64 * LOG_INTERVAL, &rotor).unwrap();
+                rotor.advance(LOG_INTERVAL).unwrap();
+            }
+            logger.finish().unwrap()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, sim);
+criterion_main!(benches);
