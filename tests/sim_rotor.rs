@@ -272,6 +272,13 @@ fn derivatives_integrated_independently_agree_with_advance() {
     }
 }
 
+/// The FMU keeps rotors in instances that may move between threads.
+#[test]
+fn a_rotor_is_send_and_clone() {
+    fn send_clone<T: Send + Clone>() {}
+    send_clone::<Rotor>();
+}
+
 /// Bad input is an error naming the field; a state of the wrong length names both lengths.
 #[test]
 fn bad_inputs_and_states_are_clear_errors() {
