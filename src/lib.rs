@@ -19,6 +19,7 @@ pub mod loads;
 pub mod log;
 pub mod response;
 pub mod section;
+pub mod sim;
 pub mod stability;
 pub mod sweep;
 pub mod trim;

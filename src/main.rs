@@ -36,6 +36,10 @@ enum Command {
     Sweep(cli::sweep::SweepArgs),
     /// Plot a sweep's results: a heat map of one column over two others, or a line.
     SweepPlot(cli::sweep::SweepPlotArgs),
+    /// March the rotor in time with an input time series and log the run to MCAP.
+    Simulate(cli::simulate::SimulateArgs),
+    /// Drive the model of a `simulate` log again and report the deviation per channel.
+    Replay(cli::replay::ReplayArgs),
 }
 
 fn main() -> ExitCode {
@@ -49,6 +53,8 @@ fn main() -> ExitCode {
         Command::Trim(args) => cli::trim::run(&args),
         Command::Sweep(args) => cli::sweep::run(&args),
         Command::SweepPlot(args) => cli::sweep::run_plot(&args),
+        Command::Simulate(args) => cli::simulate::run(&args),
+        Command::Replay(args) => cli::replay::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
