@@ -189,3 +189,29 @@ proptest! {
         prop_assert!((m[0][0] - PI * p.air_density * b * b).abs() < 1e-12);
     }
 }
+
+#[test]
+fn polynomial_coefficients_are_continuous_through_broadside_flow() {
+    // A section at U_T = 0 is broadside to the flow from either side: the coefficients of the
+    // forward and the reversed section must meet there (a flat plate: no lift, normal force at
+    // mid-chord), and below 45 deg the polynomial of Smith & Chopra (1993, Table 2) holds as is.
+    let airfoil = PolynomialAirfoil { cm0: 0.01, cm1: -0.02, d1: 0.003, ..PolynomialAirfoil::naca0015() };
+    for broadside in [PI / 2.0, -PI / 2.0] {
+        let below = airfoil.coefficients(broadside - broadside.signum() * 1e-9, 1.0);
+        let above = airfoil.coefficients(broadside + broadside.signum() * 1e-9, 1.0);
+        for (a, b) in [(below.cl, above.cl), (below.cd, above.cd), (below.cm, above.cm)] {
+            assert!((a - b).abs() < 1e-7, "{below:?} vs {above:?} at {broadside}");
+        }
+        assert!(below.cl.abs() < 1e-7);
+        let cn = below.cl * broadside.cos() + below.cd * broadside.sin();
+        assert!((below.cm + 0.25 * cn).abs() < 1e-7);
+    }
+    for deg in [-45.0_f64, -10.0, 0.0, 12.0, 45.0] {
+        let (a, c) = (deg.to_radians(), airfoil.coefficients(deg.to_radians(), 1.0));
+        assert!((c.cl - 5.73 * a).abs() < 1e-12 && (c.cm - (0.01 - 0.02 * a)).abs() < 1e-12);
+    }
+    // Slopes are continuous too: one-sided differences agree across broadside flow.
+    let h = 1e-5;
+    let slope = |a: f64| (airfoil.coefficients(a + h, 1.0).cl - airfoil.coefficients(a, 1.0).cl) / h;
+    assert!((slope(PI / 2.0 - 2.0 * h) - slope(PI / 2.0 + h)).abs() < 1e-3);
+}

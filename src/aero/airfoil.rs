@@ -6,7 +6,7 @@
 //! lift perpendicular to the flow, drag along it, moment about the quarter chord (nose up +).
 
 use serde::{Deserialize, Serialize};
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 
 use super::c81::C81Table;
 
@@ -64,16 +64,37 @@ impl PolynomialAirfoil {
     /// Coefficients over the full circle. In reverse flow the section is seen from its trailing
     /// edge: the polynomial is evaluated at the angle `alpha'` the reversed section sees, its
     /// lift is turned over, and its moment (about the physical three-quarter chord, the reversed
-    /// quarter chord) is carried to the physical quarter chord. See docs/aero.md, "Reverse flow".
+    /// quarter chord) is carried to the physical quarter chord. Between 45 and 90 deg from
+    /// either edge, where the small-angle fit has no meaning, lift and moment pass continuously
+    /// to those of a flat plate broadside to the flow (no lift, normal force at mid-chord), so
+    /// that nothing jumps at `|alpha| = pi/2`. See docs/aero.md, "Reverse flow".
     pub fn coefficients(&self, alpha: f64, beta: f64) -> Coefficients {
+        let cn = |c: &Coefficients| c.cl * alpha.cos() + c.cd * alpha.sin();
         if alpha.abs() <= FRAC_PI_2 {
-            return self.forward(alpha, beta);
+            let w = attached_weight(alpha);
+            let mut c = self.forward(alpha, beta);
+            c.cl *= w;
+            c.cm = w * c.cm - (1.0 - w) * 0.25 * cn(&c);
+            return c;
         }
-        let reversed = self.forward(-wrap_angle(alpha - PI), beta);
-        let (cl, cd) = (-reversed.cl, reversed.cd);
-        let cn = cl * alpha.cos() + cd * alpha.sin();
-        Coefficients { cl, cd, cm: -reversed.cm - 0.5 * cn }
+        let reversed_alpha = -wrap_angle(alpha - PI);
+        let w = attached_weight(reversed_alpha);
+        let reversed = self.forward(reversed_alpha, beta);
+        let mut c = Coefficients { cl: -w * reversed.cl, cd: reversed.cd, cm: 0.0 };
+        c.cm = -w * reversed.cm - (0.5 * w + 0.25 * (1.0 - w)) * cn(&c);
+        c
     }
+}
+
+/// The share of the polynomial (attached-flow) lift and moment at an angle of attack within
+/// `[-pi/2, pi/2]` from the edge that meets the flow: 1 up to 45 deg, then a cubic
+/// `1 - 3 s^2 + 2 s^3` (s from 0 at 45 deg to 1 at 90 deg) to 0 broadside, with zero slope at
+/// both ends, so that the coefficients and their slopes are continuous at `|alpha| = pi/2`.
+/// Broadside a flat plate carries only a normal force, at mid-chord (Hoerner, *Fluid-Dynamic
+/// Lift*, 1985, ch. 4; the polynomial's lift `c1 pi / 2` there has no physical meaning).
+fn attached_weight(alpha: f64) -> f64 {
+    let s = ((alpha.abs() - FRAC_PI_4) / FRAC_PI_4).clamp(0.0, 1.0);
+    1.0 - s * s * (3.0 - 2.0 * s)
 }
 
 /// Airfoil data used by the section models.
