@@ -15,7 +15,7 @@ fn baseline_trims_at_high_speed_with_small_residuals() {
     let c = s.controls;
     assert!(c.alpha_s > 0.0, "propulsive trim tilts the shaft forward");
     assert!(c.theta_1s < 0.0, "forward cyclic (nose-down pitch at psi = 90) flies the rotor forward");
-    assert!(s.equilibrium.tail_rotor.thrust > 0.0);
+    assert!(s.equilibrium.unwrap().tail_rotor.thrust > 0.0);
     // The rotor carries the weight: steady thrust within the vertical balance.
     let weight = problem.vehicle.weight;
     assert!((s.mean_hub_loads.force.z / weight - 1.0).abs() < 0.05);
@@ -28,7 +28,7 @@ fn hover_trim_balances_the_torque_with_the_tail_rotor() {
     let problem = TrimProblem::new(&case, 0.0, 1.225, 8).unwrap();
     let s = problem.solve(&NewtonOptions { tolerance: 1e-8, ..NewtonOptions::default() }).unwrap();
     let torque = -s.mean_hub_loads.moment.z;
-    let tail = s.equilibrium.tail_rotor.thrust * problem.vehicle.tail_rotor.aft;
+    let tail = s.equilibrium.unwrap().tail_rotor.thrust * problem.vehicle.tail_rotor.aft;
     // Residual Mz / (W R) < 1e-8 bounds the mismatch; the hub's horizontal force is ~0 in hover.
     assert!((tail - torque).abs() < 1e-6 * torque, "tail {tail:.3} N m vs torque {torque:.3} N m");
 }

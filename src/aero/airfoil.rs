@@ -92,7 +92,7 @@ impl PolynomialAirfoil {
 /// both ends, so that the coefficients and their slopes are continuous at `|alpha| = pi/2`.
 /// Broadside a flat plate carries only a normal force, at mid-chord (Hoerner, *Fluid-Dynamic
 /// Lift*, 1985, ch. 4; the polynomial's lift `c1 pi / 2` there has no physical meaning).
-fn attached_weight(alpha: f64) -> f64 {
+pub fn attached_weight(alpha: f64) -> f64 {
     let s = ((alpha.abs() - FRAC_PI_4) / FRAC_PI_4).clamp(0.0, 1.0);
     1.0 - s * s * (3.0 - 2.0 * s)
 }

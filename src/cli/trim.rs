@@ -1,181 +1,337 @@
-//! `flexrotor trim <case> --mu MU`: the coupled propulsive trim with the elastic blade: controls
-//! and attitudes, power, tip deflections and root loads over one revolution, hub loads.
+//! `flexrotor trim <case> --mu MU`: the coupled propulsive trim with the elastic blade (or, with
+//! `--wind-tunnel`, the isolated rotor at a given shaft tilt): controls and attitudes, power,
+//! tip deflections, root and hub loads over one revolution. `--mu FIRST:LAST:STEP` sweeps the
+//! advance ratio (progress on stderr; one entry per advance ratio).
+
+use std::collections::BTreeMap;
+use std::path::Path;
 
 use flexrotor::case::Case;
-use flexrotor::loads::harmonics::harmonic;
-use flexrotor::trim::coupled::{EQUATIONS, TrimProblem, TrimSolution};
+use flexrotor::trim::coupled::{AeroModel, TrimError, TrimProblem, TrimSolution, TunnelTarget, WindTunnel};
+use flexrotor::trim::power::power_balance;
 use flexrotor::trim::solver::NewtonOptions;
 use serde::Serialize;
 
+use super::figures::{self, BladeHistories, SAMPLES};
 use super::{CommandResult, print_json};
+
+/// Section aerodynamics (`--aero`).
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Aero {
+    /// Quasi-steady strip theory with apparent mass.
+    QuasiSteady,
+    /// Leishman-Beddoes attached flow by delta airloads.
+    LeishmanBeddoes,
+}
+
+/// What the wind-tunnel trim zeroes besides the thrust error (`--target`).
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Target {
+    /// Tip flap 1c and 1s.
+    Flapping,
+    /// Mean hub roll and pitch moments.
+    HubMoments,
+}
 
 /// Arguments of `flexrotor trim`.
 #[derive(clap::Args)]
 pub struct TrimArgs {
     /// A built-in rotor case (see `flexrotor cases`) or a case file.
     case: String,
-    /// Advance ratio V / (Omega R).
-    #[arg(long, default_value_t = 0.35)]
-    mu: f64,
+    /// Advance ratio V / (Omega R), or a sweep FIRST:LAST:STEP such as 0:0.35:0.05.
+    #[arg(long, default_value = "0.35")]
+    mu: String,
+    /// Thrust coefficient over solidity: sets the weight (free flight) or the thrust target
+    /// (wind tunnel) instead of the case's weight.
+    #[arg(long)]
+    ct_sigma: Option<f64>,
+    /// Section aerodynamics of the blade response.
+    #[arg(long, value_enum, default_value_t = Aero::QuasiSteady)]
+    aero: Aero,
+    /// Wind-tunnel trim of the isolated rotor at the shaft tilt `--alpha-s` instead of the
+    /// free-flight propulsive trim.
+    #[arg(long)]
+    wind_tunnel: bool,
+    /// Wind-tunnel shaft tilt (deg, + forward).
+    #[arg(long, allow_hyphen_values = true, requires = "wind_tunnel")]
+    alpha_s: Option<f64>,
+    /// Wind-tunnel targets besides the thrust.
+    #[arg(long, value_enum, default_value_t = Target::Flapping, requires = "wind_tunnel")]
+    target: Target,
     /// Air density (kg/m^3); sea level by default.
     #[arg(long, default_value_t = 1.225)]
     density: f64,
     /// Number of blade modes.
     #[arg(long, default_value_t = 8)]
     modes: usize,
-    /// Write one JSON document to stdout.
+    /// Write one JSON document to stdout (an array for a sweep).
     #[arg(long)]
     json: bool,
-    /// Write SVG plots of the tip deflections and root loads (the paper's Figs. 3-5 form) into
-    /// this folder.
+    /// Write SVG plots of the tip deflections, root loads (the paper's Figs. 3-5 form) and 4/rev
+    /// hub loads (Fig. 6 form) of every trim into this folder.
     #[arg(long)]
     plots: Option<std::path::PathBuf>,
 }
 
-/// Samples over one revolution in the output.
-const SAMPLES: usize = 72;
-
+/// One advance ratio's result.
 #[derive(Serialize)]
-struct Report {
+struct Entry {
     case: String,
     mu: f64,
+    trim: &'static str,
+    aero: &'static str,
     converged: bool,
+    /// Newton iterations (of the last trim of a delta-airloads iteration).
     iterations: usize,
+    /// Why a trim failed.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    error: Option<String>,
+    /// Residuals at the solution, or at the last iterate of a failed trim.
+    residuals: BTreeMap<String, f64>,
+    /// Largest residual of every Newton iterate.
+    residual_history: Vec<f64>,
+    #[serde(flatten)]
+    solution: Option<Trimmed>,
+}
+
+/// What a converged trim reports.
+#[derive(Serialize)]
+struct Trimmed {
     rotor_solutions: usize,
-    residuals: Vec<(String, f64)>,
-    controls_deg: Controls,
+    airload_changes: Vec<f64>,
+    ct_sigma: f64,
+    controls_deg: BTreeMap<&'static str, f64>,
     induced_inflow: f64,
-    power_w: Power,
-    azimuth_deg: Vec<f64>,
-    tip: Series,
-    root_loads: Series,
-    hub: Series,
+    power_w: BTreeMap<&'static str, f64>,
     hub_steady: [f64; 6],
+    /// 4/rev amplitudes of the hub loads (N, N m).
     hub_4_per_rev: [f64; 6],
+    /// Time histories over one revolution, `SAMPLES` points from psi = 0: `azimuth_deg`,
+    /// `tip.*`, `root.*` (blade frame, N and N m), `hub.*` (frame H, N and N m).
+    #[serde(flatten)]
+    histories: BTreeMap<String, Vec<f64>>,
 }
 
-#[derive(Serialize)]
-struct Controls {
-    theta_75: f64,
-    theta_1c: f64,
-    theta_1s: f64,
-    theta_tail: f64,
-    alpha_s: f64,
-    phi_s: f64,
-}
-
-#[derive(Serialize)]
-struct Power {
-    main_rotor: f64,
-    tail_rotor: f64,
-}
-
-/// Named time histories over one revolution.
-#[derive(Serialize)]
-struct Series {
-    names: Vec<&'static str>,
-    values: Vec<Vec<f64>>,
-}
-
-/// Trims the rotor and reports.
+/// Trims the rotor at each advance ratio and reports.
 pub fn run(args: &TrimArgs) -> CommandResult {
     let case = Case::resolve(&args.case)?;
-    eprintln!("trimming {} at mu = {} ...", case.name, args.mu);
-    let problem = TrimProblem::new(&case, args.mu, args.density, args.modes)?;
-    let solution = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() })?;
-    let report = report(&case, args.mu, &problem, &solution);
-    if let Some(dir) = &args.plots {
-        plot(dir, &report, &problem)?;
+    let mus = parse_mu(&args.mu)?;
+    let sweep = mus.len() > 1;
+    let mut entries = Vec::new();
+    let mut previous: Option<Vec<f64>> = None;
+    for (k, &mu) in mus.iter().enumerate() {
+        let clock = std::time::Instant::now();
+        eprint!("[{}/{}] trimming {} at mu = {mu:.3} ... ", k + 1, mus.len(), case.name);
+        let problem = problem(args, &case, mu)?;
+        let result = solve(args, &problem, previous.as_deref());
+        let entry = match result {
+            Ok(s) => {
+                eprintln!("converged in {} iterations ({:.1} s)", s.history.len(), clock.elapsed().as_secs_f64());
+                previous = (!args.wind_tunnel).then(|| free_flight_unknowns(&s));
+                if let Some(dir) = &args.plots {
+                    plot(dir, &case.name, mu, &BladeHistories::new(&case.name, &problem, &s))?;
+                }
+                converged(args, &case, mu, &problem, &s)
+            }
+            Err(e) => {
+                eprintln!("FAILED ({:.1} s)", clock.elapsed().as_secs_f64());
+                if !sweep {
+                    return Err(e.into());
+                }
+                previous = None;
+                failed(args, &case, mu, e)
+            }
+        };
+        entries.push(entry);
     }
     if args.json {
-        return print_json(&report);
+        if sweep { print_json(&entries)? } else { print_json(&entries[0])? }
+    } else {
+        entries.iter().for_each(print_text);
     }
-    print_text(&report);
+    let failures = entries.iter().filter(|e| !e.converged).count();
+    if failures > 0 {
+        return Err(format!("{failures} of {} trims did not converge", entries.len()).into());
+    }
     Ok(())
 }
 
-fn report(case: &Case, mu: f64, problem: &TrimProblem, s: &TrimSolution) -> Report {
-    let blade = &problem.blade;
+/// `0.35` or `FIRST:LAST:STEP`.
+fn parse_mu(text: &str) -> Result<Vec<f64>, String> {
+    let bad = |why: &str| format!("--mu {text}: {why} (give a number such as 0.35 or a sweep FIRST:LAST:STEP such as 0:0.35:0.05)");
+    let numbers: Vec<f64> = text.split(':').map(|p| p.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad("not a number"))?;
+    match numbers[..] {
+        [mu] => Ok(vec![mu]),
+        [first, last, step] if step > 0.0 && last >= first => {
+            let count = ((last - first) / step + 1e-9).floor() as usize + 1;
+            Ok((0..count).map(|k| first + k as f64 * step).collect())
+        }
+        [_, _, _] => Err(bad("the step must be positive and LAST not below FIRST")),
+        _ => Err(bad("expected one number or three separated by ':'")),
+    }
+}
+
+fn problem(args: &TrimArgs, case: &Case, mu: f64) -> Result<TrimProblem, TrimError> {
+    let mut problem = TrimProblem::new(case, mu, args.density, args.modes)?;
+    problem.aero = match args.aero {
+        Aero::QuasiSteady => AeroModel::QuasiSteady,
+        Aero::LeishmanBeddoes => AeroModel::LeishmanBeddoes,
+    };
+    if let (Some(ct_sigma), false) = (args.ct_sigma, args.wind_tunnel) {
+        problem.set_thrust_over_solidity(ct_sigma)?;
+    }
+    Ok(problem)
+}
+
+fn solve(args: &TrimArgs, problem: &TrimProblem, previous: Option<&[f64]>) -> Result<TrimSolution, TrimError> {
+    let options = NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() };
+    if args.wind_tunnel {
+        let alpha_s = args.alpha_s.ok_or_else(|| TrimError::Case { case: "--wind-tunnel".into(), reason: "give the shaft tilt with --alpha-s DEG".into() })?;
+        let thrust_coefficient = args.ct_sigma.map_or(problem.vehicle.weight / problem.thrust_scale(), |c| c * problem.solidity);
+        let target = match args.target {
+            Target::Flapping => TunnelTarget::Flapping,
+            Target::HubMoments => TunnelTarget::HubMoments,
+        };
+        return problem.solve_wind_tunnel(&WindTunnel { alpha_s: alpha_s.to_radians(), thrust_coefficient, target }, &options);
+    }
+    // A sweep continues from the previous advance ratio's trim; should that fail, from the
+    // momentum-theory start.
+    match previous {
+        Some(start) => problem.solve_from(start, &options).or_else(|_| problem.solve(&options)),
+        None => problem.solve(&options),
+    }
+}
+
+/// The seven free-flight unknowns of a trim.
+fn free_flight_unknowns(s: &TrimSolution) -> Vec<f64> {
+    let mut x = s.controls.to_array().to_vec();
+    x.push(s.induced_inflow);
+    x
+}
+
+fn names(args: &TrimArgs) -> (&'static str, &'static str) {
+    let trim = if args.wind_tunnel { "wind tunnel" } else { "free flight" };
+    let aero = match args.aero {
+        Aero::QuasiSteady => "quasi-steady",
+        Aero::LeishmanBeddoes => "leishman-beddoes",
+    };
+    (trim, aero)
+}
+
+fn failed(args: &TrimArgs, case: &Case, mu: f64, e: TrimError) -> Entry {
+    let (trim, aero) = names(args);
+    let (residuals, residual_history) = match &e {
+        TrimError::NotConverged { equations, history, .. } => (
+            history.last().map(|h| equations.iter().map(|n| n.to_string()).zip(h.residuals.iter().copied()).collect()).unwrap_or_default(),
+            history.iter().map(|h| largest(&h.residuals)).collect(),
+        ),
+        _ => (BTreeMap::new(), Vec::new()),
+    };
+    let iterations = residual_history.len();
+    Entry { case: case.name.clone(), mu, trim, aero, converged: false, iterations, error: Some(e.to_string()), residuals, residual_history, solution: None }
+}
+
+fn largest(v: &[f64]) -> f64 {
+    v.iter().fold(0.0_f64, |m, r| m.max(r.abs()))
+}
+
+fn converged(args: &TrimArgs, case: &Case, mu: f64, problem: &TrimProblem, s: &TrimSolution) -> Entry {
+    let (trim, aero) = names(args);
+    let blade = &s.blade;
     let azimuths: Vec<f64> = (0..SAMPLES).map(|k| std::f64::consts::TAU * k as f64 / SAMPLES as f64).collect();
-    let (mut tip, mut root, mut hub) = (Vec::new(), Vec::new(), Vec::new());
+    let mut histories: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    let mut push = |key: String, v: f64| histories.entry(key).or_default().push(v);
     for &psi in &azimuths {
+        push("azimuth_deg".into(), psi.to_degrees());
         let state = blade.state_at(&s.operating, &s.response, psi);
         let t = blade.tip(&state.q);
-        tip.push(vec![t.flap, t.lag, t.twist.to_degrees()]);
+        for (name, v) in [("tip.flap_m", t.flap), ("tip.lag_m", t.lag), ("tip.twist_deg", t.twist.to_degrees())] {
+            push(name.into(), v);
+        }
         let r = blade.root_loads(&s.operating, &state, psi);
-        root.push(vec![r.force.x, r.force.y, r.force.z, r.moment.x, r.moment.y, r.moment.z]);
         let h = blade.hub_loads(&s.operating, &s.response, problem.blades, psi);
-        hub.push(vec![h.force.x, h.force.y, h.force.z, h.moment.x, h.moment.y, h.moment.z]);
+        for (k, axis) in ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].iter().enumerate() {
+            let (root, hub) = if k < 3 { (r.force[k], h.force[k]) } else { (r.moment[k - 3], h.moment[k - 3]) };
+            push(format!("root.{axis}"), root);
+            push(format!("hub.{axis}"), hub);
+        }
     }
-    let component = |i: usize, n: usize| {
-        let (a, b) = harmonic(&hub.iter().map(|h| h[i]).collect::<Vec<f64>>(), n);
+    let component = |axis: &str, n: usize| {
+        let (a, b) = flexrotor::loads::harmonics::harmonic(&histories[&format!("hub.{axis}")], n);
         if n == 0 { a } else { a.hypot(b) }
     };
+    let axes = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"];
+    let hub_steady = axes.map(|a| component(a, 0));
+    let hub_4_per_rev = axes.map(|a| component(a, problem.blades));
     let c = &s.controls;
-    Report {
+    let mut controls_deg = BTreeMap::from([("theta_75", c.theta_75), ("theta_1c", c.theta_1c), ("theta_1s", c.theta_1s), ("alpha_s", c.alpha_s)]);
+    let mut power_w = BTreeMap::new();
+    if let Some(eq) = &s.equilibrium {
+        controls_deg.extend([("theta_tail", c.theta_tail), ("phi_s", c.phi_s)]);
+        power_w.insert("tail_rotor", eq.tail_rotor.power);
+    }
+    controls_deg.values_mut().for_each(|v| *v = v.to_degrees());
+    let balance = power_balance(problem, s, SAMPLES);
+    power_w.extend([("main_rotor", balance.shaft), ("induced", balance.induced), ("profile", balance.profile), ("parasite", balance.parasite), ("pitch_control", balance.pitch_control)]);
+    let residuals = s.equations.iter().map(|n| n.to_string()).zip(s.residuals.iter().copied()).collect();
+    Entry {
         case: case.name.clone(),
         mu,
+        trim,
+        aero,
         converged: true,
         iterations: s.history.len(),
-        rotor_solutions: s.evaluations,
-        residuals: EQUATIONS.iter().zip(&s.residuals).map(|(n, r)| (n.to_string(), *r)).collect(),
-        controls_deg: Controls {
-            theta_75: c.theta_75.to_degrees(),
-            theta_1c: c.theta_1c.to_degrees(),
-            theta_1s: c.theta_1s.to_degrees(),
-            theta_tail: c.theta_tail.to_degrees(),
-            alpha_s: c.alpha_s.to_degrees(),
-            phi_s: c.phi_s.to_degrees(),
-        },
-        induced_inflow: s.induced_inflow,
-        power_w: Power { main_rotor: -s.mean_hub_loads.moment.z * problem.flight.omega, tail_rotor: s.equilibrium.tail_rotor.power },
-        azimuth_deg: azimuths.iter().map(|a| a.to_degrees()).collect(),
-        tip: Series { names: vec!["flap_m", "lag_m", "twist_deg"], values: tip },
-        root_loads: Series { names: vec!["Fx", "Fy", "Fz", "Mx", "My", "Mz"], values: root },
-        hub_steady: std::array::from_fn(|i| component(i, 0)),
-        hub_4_per_rev: std::array::from_fn(|i| component(i, problem.blades)),
-        hub: Series { names: vec!["hub.Fx", "hub.Fy", "hub.Fz", "hub.Mx", "hub.My", "hub.Mz"], values: hub },
+        error: None,
+        residuals,
+        residual_history: s.history.iter().map(|h| largest(&h.residuals)).collect(),
+        solution: Some(Trimmed {
+            rotor_solutions: s.evaluations,
+            airload_changes: s.airload_changes.clone(),
+            ct_sigma: s.mean_hub_loads.force.z / problem.thrust_scale() / problem.solidity,
+            controls_deg,
+            induced_inflow: s.induced_inflow,
+            power_w,
+            hub_steady,
+            hub_4_per_rev,
+            histories,
+        }),
     }
 }
 
-/// Tip deflections over R and root loads in the paper's nondimensional form (Eq. 10:
-/// force / (m0 Omega^2 R^2), moment / (m0 Omega^2 R^3)).
-fn plot(dir: &std::path::Path, r: &Report, problem: &TrimProblem) -> CommandResult {
+/// The tip deflections, root moments and shears, and 4/rev hub loads of one trim.
+fn plot(dir: &Path, case: &str, mu: f64, h: &BladeHistories) -> CommandResult {
     std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-    let beam = &problem.blade.beam;
-    let (radius, omega) = (beam.radius, beam.omega);
-    let m0 = beam.sections[0].inertia.mass_per_length;
-    let force = m0 * omega * omega * radius * radius;
-    let tip: Vec<[f64; 4]> = r.azimuth_deg.iter().zip(&r.tip.values).map(|(p, t)| [*p, t[0] / radius, t[1] / radius, t[2]]).collect();
-    let path = dir.join(format!("{}_tip_deflections.svg", r.case));
-    super::figures::draw_panels(&path, &format!("{}: tip deflections, mu = {}", r.case, r.mu), &["tip flap w/R", "tip lag v/R (lead +)", "tip elastic twist (deg)"], &[(r.case.as_str(), tip.as_slice())])?;
-    let root: Vec<[f64; 7]> = r
-        .azimuth_deg
-        .iter()
-        .zip(&r.root_loads.values)
-        .map(|(p, l)| [*p, l[0] / force, l[1] / force, l[2] / force, l[3] / (force * radius), l[4] / (force * radius), l[5] / (force * radius)])
-        .collect();
-    let path_root = dir.join(format!("{}_root_loads.svg", r.case));
-    let panels = ["Fx (radial)", "Fy (in-plane)", "Fz (vertical shear)", "Mx (torsion)", "My (flap bending)", "Mz (lag bending)"];
-    super::figures::draw_panels(&path_root, &format!("{}: root loads / (m0 Omega^2 R^2, R^3), mu = {}", r.case, r.mu), &panels, &[(r.case.as_str(), root.as_slice())])?;
-    eprintln!("wrote {} and {}", path.display(), path_root.display());
+    let stem = format!("{case}_mu{mu:.3}");
+    let files = [
+        (format!("{stem}_tip_deflections.svg"), format!("{case}: tip deflections, mu = {mu:.3}")),
+        (format!("{stem}_root_moments.svg"), format!("{case}: root moments, mu = {mu:.3}")),
+        (format!("{stem}_root_shears.svg"), format!("{case}: root shears, mu = {mu:.3}")),
+        (format!("{stem}_hub_4per_rev.svg"), format!("{case}: 4/rev hub loads, mu = {mu:.3}")),
+    ];
+    figures::draw_tip(&dir.join(&files[0].0), &files[0].1, &[h])?;
+    figures::draw_root_moments(&dir.join(&files[1].0), &files[1].1, &[h])?;
+    figures::draw_root_shears(&dir.join(&files[2].0), &files[2].1, &[h])?;
+    figures::draw_hub_bars(&dir.join(&files[3].0), &files[3].1, &[h])?;
+    eprintln!("wrote {}", files.iter().map(|(f, _)| dir.join(f).display().to_string()).collect::<Vec<_>>().join(", "));
     Ok(())
 }
 
-fn print_text(r: &Report) {
-    let c = &r.controls_deg;
-    println!("Propulsive trim of `{}` at mu = {} ({} iterations, {} rotor solutions)", r.case, r.mu, r.iterations, r.rotor_solutions);
-    println!(
-        "  theta_75 {:.3} deg  theta_1c {:.3} deg  theta_1s {:.3} deg  tail {:.3} deg  alpha_s {:.3} deg  phi_s {:.3} deg",
-        c.theta_75, c.theta_1c, c.theta_1s, c.theta_tail, c.alpha_s, c.phi_s
-    );
-    println!("  induced inflow {:.5}; power: main rotor {:.1} kW, tail rotor {:.1} kW", r.induced_inflow, r.power_w.main_rotor / 1e3, r.power_w.tail_rotor / 1e3);
-    println!("  residuals: {}", r.residuals.iter().map(|(n, v)| format!("{n} {v:+.1e}")).collect::<Vec<_>>().join(", "));
+fn print_text(e: &Entry) {
+    println!("{} trim of `{}` at mu = {} ({} aerodynamics)", e.trim, e.case, e.mu, e.aero);
+    println!("  residuals: {}", e.residuals.iter().map(|(n, v)| format!("{n} {v:+.1e}")).collect::<Vec<_>>().join(", "));
+    let Some(s) = &e.solution else {
+        println!("  NOT CONVERGED after {} iterations: {}", e.iterations, e.error.as_deref().unwrap_or(""));
+        return;
+    };
+    println!("  {} iterations, {} rotor solutions, C_T/sigma {:.4}", e.iterations, s.rotor_solutions, s.ct_sigma);
+    println!("  controls (deg): {}", s.controls_deg.iter().map(|(n, v)| format!("{n} {v:.3}")).collect::<Vec<_>>().join("  "));
+    println!("  induced inflow {:.5}; power (kW): {}", s.induced_inflow, s.power_w.iter().map(|(n, v)| format!("{n} {:.1}", v / 1e3)).collect::<Vec<_>>().join(", "));
     println!("  hub loads (H frame, N and N m)       Fx         Fy         Fz         Mx         My         Mz");
-    println!("    steady          {}", r.hub_steady.iter().map(|v| format!("{v:>11.1}")).collect::<String>());
-    println!("    4/rev amplitude {}", r.hub_4_per_rev.iter().map(|v| format!("{v:>11.1}")).collect::<String>());
+    println!("    steady          {}", s.hub_steady.iter().map(|v| format!("{v:>11.1}")).collect::<String>());
+    println!("    4/rev amplitude {}", s.hub_4_per_rev.iter().map(|v| format!("{v:>11.1}")).collect::<String>());
     println!("  tip deflections over one revolution (every 30 deg): psi, flap (m), lag (m), twist (deg)");
-    for (psi, t) in r.azimuth_deg.iter().zip(&r.tip.values).step_by(6) {
-        println!("    {psi:>5.0} {:>9.4} {:>9.4} {:>8.3}", t[0], t[1], t[2]);
+    let h = &s.histories;
+    for k in (0..SAMPLES).step_by(SAMPLES / 12) {
+        println!("    {:>5.0} {:>9.4} {:>9.4} {:>8.3}", h["azimuth_deg"][k], h["tip.flap_m"][k], h["tip.lag_m"][k], h["tip.twist_deg"][k]);
     }
 }

@@ -19,8 +19,10 @@
 //! velocity-squared inertia terms are dropped (second order in the modal rates).
 //!
 //! Section velocities (Johnson, *Helicopter Theory*, 1980, Sec. 5.2 and 5.12, small elastic
-//! slopes): `U_T = Omega (x + u) + mu Omega R sin psi + v_t`, `U_P = lambda Omega R + w_t +
-//! mu Omega R cos psi (w' + beta_p)`, `U_R = mu Omega R cos psi`, pitch `theta_0 + phi`. The
+//! slopes): `U_T = Omega (x + u) + mu Omega R (sin psi + v' cos psi) + v_t`, `U_P = lambda Omega R + w_t +
+//! mu Omega R cos psi (w' + beta_p)`, `U_R = mu Omega R cos psi`, pitch `theta_0 + phi`. The section
+//! force acts in the deflected section: `F_x = -v' F_y - w' F_z` (the lift leans inboard with the
+//! flap slope, the tilt of the thrust with the tip-path plane). The
 //! apparent-mass terms take the rigid pitch acceleration and the rigid-body parts of U_T' and
 //! U_P'; the elastic accelerations they would add (an added mass of about 2% of the blade's in
 //! flap) are left out.
@@ -101,6 +103,8 @@ pub struct TipDeflections {
 /// An aerodynamic station: one element quadrature point.
 #[derive(Clone, Debug)]
 pub(crate) struct Station {
+    /// Position in [`ModalBlade`]'s station list.
+    pub(crate) index: usize,
     pub(crate) element: usize,
     /// Distance from the rotation axis (m).
     pub(crate) radius: f64,
@@ -129,6 +133,9 @@ pub struct ModalBlade {
     /// Section aerodynamics (uniform chord and airfoil).
     pub aero: SectionParameters,
     pub(crate) stations: Vec<Station>,
+    /// A periodic correction added to the quasi-steady section loads of every station (the
+    /// "delta airloads" of an unsteady model, [`super::unsteady`]); none by default.
+    pub airload_correction: Option<std::sync::Arc<super::unsteady::AirloadCorrection>>,
 }
 
 impl ModalBlade {
@@ -142,7 +149,7 @@ impl ModalBlade {
         let modal_mass = basis.transpose() * &modes.mass * &basis;
         let modal_gyroscopic = gyroscopic_expansion(&beam, &equilibrium, &basis);
         let stations = stations(&beam);
-        Ok(Self { beam, equilibrium, modes, basis, modal_mass, modal_gyroscopic, aero, stations })
+        Ok(Self { beam, equilibrium, modes, basis, modal_mass, modal_gyroscopic, aero, stations, airload_correction: None })
     }
 
     /// Number of modes.
@@ -215,7 +222,8 @@ impl ModalBlade {
         f
     }
 
-    /// Section loads (blade frame, per unit span) at a station and the kinematic input used.
+    /// Section loads (blade frame, per unit span) at a station and the kinematic input used,
+    /// the airload correction included.
     pub(crate) fn station_loads(&self, st: &Station, op: &Operating, psi: f64, q: &[f64], q_t: &[f64]) -> (crate::aero::SectionLoads, SectionInput) {
         let field = |v: &[f64], row: usize| (0..ELEMENT_DOFS).map(|i| st.fields[(row, i)] * v[assembly::global_index(st.element, i)]).sum::<f64>();
         let (omega, radius) = (self.beam.omega, self.beam.radius);
@@ -226,7 +234,7 @@ impl ModalBlade {
         let (pitch, pitch_psi, pitch_psipsi) = op.controls.at(psi);
         let twist = self.beam.pretwist * (r - 0.75);
         let input = SectionInput {
-            ut: omega * (st.radius + field(q, 0)) + op.mu * tip_speed * sin_p + field(q_t, 1),
+            ut: omega * (st.radius + field(q, 0)) + op.mu * tip_speed * (sin_p + cos_p * field(q, 2)) + field(q_t, 1),
             up: op.inflow.at(r, psi) * tip_speed + field(q_t, 3) + op.mu * tip_speed * cos_p * slope,
             ur: op.mu * tip_speed * cos_p,
             theta: pitch + twist + field(q, 5),
@@ -236,7 +244,14 @@ impl ModalBlade {
             up_dot: -op.mu * tip_speed * omega * sin_p * slope,
             r,
         };
-        (quasi_steady_loads(&self.aero, &input), input)
+        let mut loads = quasi_steady_loads(&self.aero, &input);
+        if let Some(correction) = &self.airload_correction {
+            correction.add_to(st.index, psi, &mut loads);
+        }
+        // The section force acts in the deflected section: its chordwise and normal parts lean
+        // inboard with the lag and flap slopes (the same slopes that turn U_R into U_T and U_P).
+        loads.force.x -= field(q, 2) * loads.force.y + field(q, 4) * loads.force.z;
+        (loads, input)
     }
 
     /// Tip flap `w` (m, + up), lag `v` (m, + lead) and elastic twist `phi` (rad, + nose up)
@@ -290,7 +305,8 @@ fn stations(beam: &BeamModel) -> Vec<Station> {
     let l = beam.element_length();
     (0..beam.elements())
         .flat_map(|e| {
-            GAUSS_4.iter().map(move |&(xi, w)| Station {
+            GAUSS_4.iter().enumerate().map(move |(k, &(xi, w))| Station {
+                index: e * GAUSS_4.len() + k,
                 element: e,
                 radius: beam.hub_length + (e as f64 + xi) * l,
                 weight: w * l,

@@ -4,3 +4,4 @@
 pub mod blade;
 pub mod fet;
 pub mod loads;
+pub mod unsteady;

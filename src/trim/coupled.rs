@@ -10,9 +10,18 @@
 //! The free stream seen by the shaft: `mu = V cos(alpha_s) / (Omega R)` in the disk plane along
 //! +x_H and `V sin(alpha_s) cos(phi_s) / (Omega R)` down through the disk; its small lateral
 //! in-plane component `V sin(alpha_s) sin(phi_s)` is neglected.
+//!
+//! Also the wind-tunnel trim of an isolated rotor at a given shaft tilt ([`TrimProblem::solve_wind_tunnel`])
+//! and, with either, Leishman-Beddoes unsteady airloads by delta airloads
+//! ([`crate::response::unsteady`]): trim with the current correction, recompute the correction
+//! along the trimmed response, repeat until it changes by less than [`AIRLOAD_TOLERANCE`].
 
 use std::cell::RefCell;
+use std::sync::Arc;
 
+use nalgebra::DMatrix;
+
+use crate::aero::leishman_beddoes::LbParameters;
 use crate::aero::{Airfoil, SectionParameters};
 use crate::beam::BeamModel;
 use crate::case::Case;
@@ -20,12 +29,61 @@ use crate::inflow::DreesInflow;
 use crate::loads::hub::HubLoads;
 use crate::response::blade::{InflowField, ModalBlade, Operating, PitchControls};
 use crate::response::fet::{FetOptions, PeriodicResponse, solve_periodic};
+use crate::response::unsteady::leishman_beddoes_correction;
 
-use super::solver::{Iterate, NewtonError, NewtonOptions, solve};
+use super::solver::{Iterate, NewtonError, NewtonOptions, Solution, solve_from};
 use super::vehicle::{Equilibrium, FlightCondition, TrimControls, Vehicle};
 
-/// Names of the seven trim equations, in order.
+/// Names of the seven free-flight trim equations, in order.
 pub const EQUATIONS: [&str; 7] = ["Fx / W", "Fy / W", "Fz / W", "Mx / WR", "My / WR", "Mz / WR", "inflow"];
+
+/// The delta-airloads iteration stops when the correction changes by less than this, relative
+/// to the largest quasi-steady section normal force (moments: times the chord).
+pub const AIRLOAD_TOLERANCE: f64 = 1e-3;
+/// Trims allowed in the delta-airloads iteration.
+pub const AIRLOAD_PASSES: usize = 10;
+
+/// The section aerodynamics of the periodic response.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum AeroModel {
+    /// Quasi-steady strip theory with apparent-mass terms (`aero::section`).
+    #[default]
+    QuasiSteady,
+    /// Leishman-Beddoes attached flow (`aero::leishman_beddoes`) by delta airloads.
+    LeishmanBeddoes,
+}
+
+/// What the wind-tunnel trim zeroes besides the thrust error.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TunnelTarget {
+    /// The tip flap's first harmonics (1c, 1s): no tip-path-plane tilt relative to the shaft.
+    Flapping,
+    /// The mean hub roll and pitch moments.
+    HubMoments,
+}
+
+/// A wind-tunnel trim: the shaft is held at `alpha_s` (rad, + forward, free stream down
+/// through the disk) with no lateral tilt, and the collective and cyclics are found for the
+/// thrust coefficient `thrust_coefficient` (C_T = T / (rho pi R^2 (Omega R)^2)) and the target.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindTunnel {
+    /// Shaft tilt (rad).
+    pub alpha_s: f64,
+    /// Thrust coefficient to reach.
+    pub thrust_coefficient: f64,
+    /// The other two targets.
+    pub target: TunnelTarget,
+}
+
+impl WindTunnel {
+    /// Names of the four equations, in order.
+    pub fn equations(&self) -> Vec<&'static str> {
+        match self.target {
+            TunnelTarget::Flapping => vec!["C_T / C_T* - 1", "w_1c / R", "w_1s / R", "inflow"],
+            TunnelTarget::HubMoments => vec!["C_T / C_T* - 1", "Mx / TR", "My / TR", "inflow"],
+        }
+    }
+}
 
 /// Errors of the coupled trim.
 #[derive(Debug, thiserror::Error)]
@@ -37,18 +95,18 @@ pub enum TrimError {
     #[error(transparent)]
     Beam(#[from] crate::beam::BeamError),
     /// No convergence; every iterate is kept.
-    #[error("{}", describe_failure(history, reason))]
-    NotConverged { reason: String, history: Vec<Iterate> },
+    #[error("{}", describe_failure(equations, history, reason))]
+    NotConverged { reason: String, equations: Vec<&'static str>, history: Vec<Iterate> },
     /// A rotor response or inflow evaluation failed.
     #[error("trim evaluation failed: {0}")]
     Evaluation(String),
 }
 
-fn describe_failure(history: &[Iterate], reason: &str) -> String {
-    let mut text = format!("propulsive trim did not converge ({reason}) after {} iterations", history.len());
+fn describe_failure(equations: &[&str], history: &[Iterate], reason: &str) -> String {
+    let mut text = format!("trim did not converge ({reason}) after {} iterations", history.len());
     if let Some(last) = history.last() {
         text += "; last residuals:";
-        for (name, r) in EQUATIONS.iter().zip(&last.residuals) {
+        for (name, r) in equations.iter().zip(&last.residuals) {
             text += &format!(" {name} = {r:+.2e}");
         }
         text += ". Try a lower advance ratio first and continue from its trim, or check the vehicle data";
@@ -56,30 +114,46 @@ fn describe_failure(history: &[Iterate], reason: &str) -> String {
     text
 }
 
-/// One residual evaluation: residuals, flight condition, response, mean hub loads, balance.
-type Evaluation = (Vec<f64>, Operating, PeriodicResponse, HubLoads, Equilibrium);
+/// One residual evaluation: residuals, flight condition, response, mean hub loads.
+#[derive(Clone)]
+struct Evaluation {
+    residuals: Vec<f64>,
+    operating: Operating,
+    response: PeriodicResponse,
+    hub: HubLoads,
+}
 
 /// A converged trim.
 #[derive(Clone, Debug)]
 pub struct TrimSolution {
-    /// Controls and shaft attitudes (rad).
+    /// Controls and shaft attitudes (rad; the wind-tunnel trim has no tail rotor and no
+    /// lateral tilt).
     pub controls: TrimControls,
     /// Mean induced inflow ratio.
     pub induced_inflow: f64,
     /// The flight condition of the blade.
     pub operating: Operating,
+    /// The blade as trimmed: the problem's blade with the airload correction of the
+    /// Leishman-Beddoes iteration (none for quasi-steady aerodynamics). Loads and deflections
+    /// of the response are to be evaluated with it.
+    pub blade: ModalBlade,
     /// The blade's periodic response at the trim.
     pub response: PeriodicResponse,
     /// Hub loads averaged over one revolution (N, N m, frame H).
     pub mean_hub_loads: HubLoads,
-    /// The vehicle balance at the trim.
-    pub equilibrium: Equilibrium,
-    /// Residuals of [`EQUATIONS`] at the trim.
+    /// The vehicle balance at the trim (free flight only).
+    pub equilibrium: Option<Equilibrium>,
+    /// Names of the equations.
+    pub equations: Vec<&'static str>,
+    /// Residuals of the equations at the trim.
     pub residuals: Vec<f64>,
-    /// Every Newton iterate.
+    /// Every Newton iterate (of the last trim of a delta-airloads iteration).
     pub history: Vec<Iterate>,
-    /// Rotor response solutions computed (residual evaluations).
+    /// Rotor response solutions computed (residual evaluations, all trims).
     pub evaluations: usize,
+    /// The change of the airload correction at each pass of the delta-airloads iteration
+    /// (empty for quasi-steady aerodynamics).
+    pub airload_changes: Vec<f64>,
 }
 
 /// A rotor ready to trim: the modal blade of a case and its vehicle.
@@ -90,43 +164,60 @@ pub struct TrimProblem {
     pub vehicle: Vehicle,
     /// Number of blades.
     pub blades: usize,
+    /// Rotor solidity.
+    pub solidity: f64,
     /// The flight condition.
     pub flight: FlightCondition,
     /// Time discretization of the response.
     pub fet: FetOptions,
+    /// Section aerodynamics.
+    pub aero: AeroModel,
+    /// The Leishman-Beddoes parameters of the blade section.
+    pub unsteady: LbParameters,
 }
 
 impl TrimProblem {
     /// The trim problem of a rotor case at advance ratio `mu` (V / Omega R) and air density
-    /// `density`, with `modes` blade modes.
+    /// `density`, with `modes` blade modes, quasi-steady aerodynamics.
     pub fn new(case: &Case, mu: f64, density: f64, modes: usize) -> Result<Self, TrimError> {
-        let missing = |what: &str| TrimError::Case { case: case.name.clone(), reason: format!("the case has no [{what}] table") };
-        let rotor = case.rotor.clone().ok_or_else(|| missing("rotor"))?;
-        let vehicle = case.vehicle.clone().ok_or_else(|| missing("vehicle"))?;
+        let bad = |reason: String| TrimError::Case { case: case.name.clone(), reason };
+        let rotor = case.rotor.clone().ok_or_else(|| bad("the case has no [rotor] table".into()))?;
+        let vehicle = case.vehicle.clone().ok_or_else(|| bad("the case has no [vehicle] table".into()))?;
         if !(0.0..=0.5).contains(&mu) || !(density > 0.0) {
-            return Err(TrimError::Case { case: case.name.clone(), reason: format!("advance ratio {mu} must lie in [0, 0.5] and density {density} be positive") });
+            return Err(bad(format!("advance ratio {mu} must lie in [0, 0.5] and density {density} be positive")));
         }
         let mut beam = BeamModel::from_case(case)?;
         let tip_speed = beam.omega * beam.radius;
         let flight = FlightCondition { airspeed: mu * tip_speed, density, omega: beam.omega };
-        let sigma = rotor.solidity(beam.radius);
+        let solidity = rotor.solidity(beam.radius);
         let ct = vehicle.weight / (density * std::f64::consts::PI * beam.radius.powi(2) * tip_speed * tip_speed);
-        beam.collective = 6.0 * ct / (sigma * rotor.airfoil.c1) + 1.5 * (0.5 * ct).sqrt();
-        let mut aero = SectionParameters::new(rotor.chord, Airfoil::Polynomial(rotor.airfoil))
-            .map_err(|e| TrimError::Case { case: case.name.clone(), reason: e.to_string() })?;
+        beam.collective = collective_guess(ct, solidity, rotor.airfoil.c1);
+        let mut aero = SectionParameters::new(rotor.chord, Airfoil::Polynomial(rotor.airfoil)).map_err(|e| bad(e.to_string()))?;
         aero.air_density = density;
         aero.options.root_cutout = rotor.root_cutout;
+        let unsteady = LbParameters::new(rotor.chord, aero.speed_of_sound, rotor.airfoil.c1).map_err(|e| bad(e.to_string()))?;
         let blade = ModalBlade::new(beam, modes, aero)?;
-        Ok(Self { blade, vehicle, blades: rotor.blades, flight, fet: FetOptions::default() })
+        Ok(Self { blade, vehicle, blades: rotor.blades, solidity, flight, fet: FetOptions::default(), aero: AeroModel::QuasiSteady, unsteady })
     }
 
-    /// Thrust coefficient of a force `fz` (N).
-    fn thrust_coefficient(&self, fz: f64) -> f64 {
+    /// Sets the weight so that the thrust coefficient over solidity at the trim is about
+    /// `ct_over_sigma` (exactly, when the rotor carries the whole weight along the shaft).
+    pub fn set_thrust_over_solidity(&mut self, ct_over_sigma: f64) -> Result<(), TrimError> {
+        if !(ct_over_sigma > 0.0 && ct_over_sigma < 0.3) {
+            return Err(TrimError::Case { case: "--ct-sigma".into(), reason: format!("C_T/sigma = {ct_over_sigma} must lie in (0, 0.3)") });
+        }
+        self.vehicle.weight = ct_over_sigma * self.solidity * self.thrust_scale();
+        Ok(())
+    }
+
+    /// `rho pi R^2 (Omega R)^2` (N): thrust over thrust coefficient.
+    pub fn thrust_scale(&self) -> f64 {
         let tip = self.flight.omega * self.blade.beam.radius;
-        fz / (self.flight.density * std::f64::consts::PI * self.blade.beam.radius.powi(2) * tip * tip)
+        self.flight.density * std::f64::consts::PI * self.blade.beam.radius.powi(2) * tip * tip
     }
 
-    /// The blade's flight condition for trim unknowns `x` (controls, attitudes, induced inflow).
+    /// The blade's flight condition for the seven free-flight unknowns `x` (controls,
+    /// attitudes, induced inflow).
     fn operating(&self, x: &[f64]) -> Result<Operating, TrimError> {
         let c = TrimControls::from_array([x[0], x[1], x[2], x[3], x[4], x[5]]);
         let tip = self.flight.omega * self.blade.beam.radius;
@@ -142,79 +233,202 @@ impl TrimProblem {
 
     /// Hub loads averaged over a revolution from 12 azimuths (exact for the 0th harmonic of
     /// a 4-bladed rotor's loads up to harmonic 11).
-    pub fn mean_hub_loads(&self, op: &Operating, response: &PeriodicResponse) -> HubLoads {
+    pub fn mean_hub_loads(&self, blade: &ModalBlade, op: &Operating, response: &PeriodicResponse) -> HubLoads {
         let n = 12;
         let sum = (0..n)
-            .map(|k| self.blade.hub_loads(op, response, self.blades, std::f64::consts::TAU * (k as f64 + 0.5) / n as f64))
+            .map(|k| blade.hub_loads(op, response, self.blades, std::f64::consts::TAU * (k as f64 + 0.5) / n as f64))
             .fold(HubLoads::default(), |a, b| a + b);
         HubLoads { force: sum.force / n as f64, moment: sum.moment / n as f64 }
     }
 
-    /// Solves the trim from the momentum-theory starting point.
+    /// Glauert's momentum balance `lambda_i - C_T / (2 sqrt(mu^2 + lambda^2))`.
+    fn inflow_residual(&self, induced: f64, op: &Operating, hub: &HubLoads) -> f64 {
+        let lambda = match op.inflow {
+            InflowField::Drees(d) => d.free + d.induced,
+            InflowField::Uniform(l) => l,
+        };
+        induced - hub.force.z / self.thrust_scale() / (2.0 * (op.mu * op.mu + lambda * lambda).sqrt())
+    }
+
+    /// Solves the free-flight propulsive trim from the momentum-theory starting point.
     pub fn solve(&self, options: &NewtonOptions) -> Result<TrimSolution, TrimError> {
+        self.solve_from(&self.starting_point(), options)
+    }
+
+    /// Solves the free-flight propulsive trim from `start` (the seven unknowns of
+    /// [`EQUATIONS`]' order: theta_75, theta_1c, theta_1s, theta_tail, alpha_s, phi_s, lambda_i).
+    pub fn solve_from(&self, start: &[f64], options: &NewtonOptions) -> Result<TrimSolution, TrimError> {
+        let residuals = |x: &[f64], op: &Operating, _: &ModalBlade, _: &PeriodicResponse, hub: &HubLoads| {
+            let controls = TrimControls::from_array([x[0], x[1], x[2], x[3], x[4], x[5]]);
+            let mut r = self.vehicle.equilibrium(&controls, &self.flight, hub).scaled(self.vehicle.weight, self.blade.beam.radius).to_vec();
+            r.push(self.inflow_residual(x[6], op, hub));
+            r
+        };
+        let mut s = self.with_airloads(start, options, &EQUATIONS, |x| self.operating(x), residuals)?;
+        s.controls = TrimControls::from_array(std::array::from_fn(|i| s.history.last().map_or(start[i], |h| h.x[i])));
+        s.induced_inflow = s.history.last().map_or(start[6], |h| h.x[6]);
+        s.equilibrium = Some(self.vehicle.equilibrium(&s.controls, &self.flight, &s.mean_hub_loads));
+        Ok(s)
+    }
+
+    /// Solves the wind-tunnel trim (unknowns theta_75, theta_1c, theta_1s, lambda_i) at the
+    /// problem's advance ratio `V / (Omega R)`.
+    pub fn solve_wind_tunnel(&self, tunnel: &WindTunnel, options: &NewtonOptions) -> Result<TrimSolution, TrimError> {
+        if !(tunnel.thrust_coefficient > 0.0 && tunnel.alpha_s.abs() < 0.5) {
+            return Err(TrimError::Case {
+                case: "wind tunnel".into(),
+                reason: format!("thrust coefficient {} must be positive and |alpha_s| = {} rad below 0.5", tunnel.thrust_coefficient, tunnel.alpha_s),
+            });
+        }
+        let full = |x: &[f64]| [x[0], x[1], x[2], 0.0, tunnel.alpha_s, 0.0, x[3]];
+        let thrust = tunnel.thrust_coefficient * self.thrust_scale();
+        let radius = self.blade.beam.radius;
+        let residuals = |x: &[f64], op: &Operating, blade: &ModalBlade, response: &PeriodicResponse, hub: &HubLoads| {
+            let (a, b) = match tunnel.target {
+                TunnelTarget::Flapping => tip_flap_first_harmonic(blade, response),
+                TunnelTarget::HubMoments => (hub.moment.x / thrust, hub.moment.y / thrust),
+            };
+            vec![hub.force.z / thrust - 1.0, a / radius, b / radius, self.inflow_residual(x[3], op, hub)]
+        };
+        let ct = tunnel.thrust_coefficient;
+        let mu = self.flight.airspeed / (self.flight.omega * radius);
+        let lambda_i = crate::inflow::glauert_inflow(ct, mu, 0.0).map(|m| m.lambda_induced).unwrap_or((0.5 * ct).sqrt());
+        let start = [collective_guess(ct, self.solidity, self.blade_lift_slope()), 0.0, 0.0, lambda_i];
+        let equations = tunnel.equations();
+        let mut s = self.with_airloads(&start, options, &equations, |x| self.operating(&full(x)), residuals)?;
+        let x = s.history.last().map_or(start.to_vec(), |h| h.x.clone());
+        s.controls = TrimControls { theta_75: x[0], theta_1c: x[1], theta_1s: x[2], theta_tail: 0.0, alpha_s: tunnel.alpha_s, phi_s: 0.0 };
+        s.induced_inflow = x[3];
+        Ok(s)
+    }
+
+    /// The lift slope of the section airfoil (1/rad).
+    fn blade_lift_slope(&self) -> f64 {
+        match &self.blade.aero.airfoil {
+            Airfoil::Polynomial(p) => p.c1,
+            Airfoil::Table(_) => self.unsteady.lift_slope,
+        }
+    }
+
+    /// The trim with the problem's aerodynamics: one Newton trim for quasi-steady; for
+    /// Leishman-Beddoes the delta-airloads iteration, each trim starting from the last one's
+    /// unknowns and Jacobian.
+    fn with_airloads<O, R>(&self, start: &[f64], options: &NewtonOptions, equations: &[&'static str], operating: O, residuals: R) -> Result<TrimSolution, TrimError>
+    where
+        O: Fn(&[f64]) -> Result<Operating, TrimError>,
+        R: Fn(&[f64], &Operating, &ModalBlade, &PeriodicResponse, &HubLoads) -> Vec<f64>,
+    {
+        let mut blade = self.blade.clone();
+        let (mut x, mut jacobian, mut evaluations, mut changes) = (start.to_vec(), None, 0, Vec::new());
+        loop {
+            let (solution, last) = self.newton(&blade, &x, jacobian, options, equations, &operating, &residuals)?;
+            evaluations += solution.evaluations;
+            let done = self.aero == AeroModel::QuasiSteady || changes.len() + 1 >= AIRLOAD_PASSES || changes.last().is_some_and(|c| *c < AIRLOAD_TOLERANCE);
+            if done {
+                let converged = self.aero == AeroModel::QuasiSteady || changes.last().is_some_and(|c| *c < AIRLOAD_TOLERANCE);
+                if !converged {
+                    let reason = format!("the Leishman-Beddoes airload correction still changed by {:.1e} after {AIRLOAD_PASSES} trims", changes.last().copied().unwrap_or(f64::NAN));
+                    return Err(TrimError::NotConverged { reason, equations: equations.to_vec(), history: solution.history });
+                }
+                return Ok(TrimSolution {
+                    controls: TrimControls::default(),
+                    induced_inflow: 0.0,
+                    operating: last.operating,
+                    blade,
+                    response: last.response,
+                    mean_hub_loads: last.hub,
+                    equilibrium: None,
+                    equations: equations.to_vec(),
+                    residuals: last.residuals,
+                    history: solution.history,
+                    evaluations,
+                    airload_changes: changes,
+                });
+            }
+            let correction = leishman_beddoes_correction(&blade, &last.operating, &last.response, &self.unsteady);
+            changes.push(match &blade.airload_correction {
+                Some(old) => correction.change_from(old),
+                None => correction.size(),
+            });
+            blade.airload_correction = Some(Arc::new(correction));
+            x = solution.x;
+            jacobian = solution.jacobian;
+        }
+    }
+
+    /// One Newton trim of `blade` (its airload correction held fixed) from `start`; the
+    /// solution and its last evaluation (kept, not recomputed).
+    #[allow(clippy::too_many_arguments)]
+    fn newton<O, R>(
+        &self,
+        blade: &ModalBlade,
+        start: &[f64],
+        jacobian: Option<DMatrix<f64>>,
+        options: &NewtonOptions,
+        equations: &[&'static str],
+        operating: &O,
+        residuals: &R,
+    ) -> Result<(Solution, Evaluation), TrimError>
+    where
+        O: Fn(&[f64]) -> Result<Operating, TrimError>,
+        R: Fn(&[f64], &Operating, &ModalBlade, &PeriodicResponse, &HubLoads) -> Vec<f64>,
+    {
         let warm: RefCell<Option<PeriodicResponse>> = RefCell::new(None);
-        // The solver's last evaluation is at its converged point: kept, not recomputed.
         let last: RefCell<Option<(Vec<f64>, Evaluation)>> = RefCell::new(None);
         let evaluate = |x: &[f64]| -> Result<Evaluation, TrimError> {
-            let op = self.operating(x)?;
-            let problem = self.blade.problem(&op);
+            let op = operating(x)?;
+            let problem = blade.problem(&op);
             // Warm start from the last response; should that fail, once more from rest.
             let response = solve_periodic(&problem, &self.fet, warm.borrow().as_ref())
                 .or_else(|_| solve_periodic(&problem, &FetOptions { max_iterations: 100, ..self.fet.clone() }, None))
                 .map_err(|e| TrimError::Evaluation(e.to_string()))?;
-            let hub = self.mean_hub_loads(&op, &response);
-            let controls = TrimControls::from_array([x[0], x[1], x[2], x[3], x[4], x[5]]);
-            let eq = self.vehicle.equilibrium(&controls, &self.flight, &hub);
-            let mut r = eq.scaled(self.vehicle.weight, self.blade.beam.radius).to_vec();
-            let lambda = match op.inflow {
-                InflowField::Drees(d) => d.free + d.induced,
-                InflowField::Uniform(l) => l,
-            };
-            let ct = self.thrust_coefficient(hub.force.z);
-            r.push(x[6] - ct / (2.0 * (op.mu * op.mu + lambda * lambda).sqrt()));
+            let hub = self.mean_hub_loads(blade, &op, &response);
+            let r = residuals(x, &op, blade, &response, &hub);
             *warm.borrow_mut() = Some(response.clone());
-            let evaluation = (r, op, response, hub, eq);
+            let evaluation = Evaluation { residuals: r, operating: op, response, hub };
             *last.borrow_mut() = Some((x.to_vec(), evaluation.clone()));
             Ok(evaluation)
         };
-        let start = self.starting_point();
-        let solution = solve(&start, options, |x| {
-            evaluate(x).map(|e| e.0).map_err(|e| match e {
+        let solution = solve_from(start, jacobian, options, |x| {
+            evaluate(x).map(|e| e.residuals).map_err(|e| match e {
                 TrimError::Evaluation(message) => message,
                 other => other.to_string(),
             })
         });
         let solution = match solution {
             Ok(s) => s,
-            Err(NewtonError::NotConverged { reason, history }) => return Err(TrimError::NotConverged { reason, history }),
+            Err(NewtonError::NotConverged { reason, history }) => return Err(TrimError::NotConverged { reason, equations: equations.to_vec(), history }),
             Err(NewtonError::Evaluation { source, .. }) => return Err(TrimError::Evaluation(source)),
         };
         let kept = last.borrow_mut().take().filter(|(x, _)| *x == solution.x).map(|(_, e)| e);
-        let (residuals, operating, response, mean_hub_loads, equilibrium) = match kept {
+        let evaluation = match kept {
             Some(evaluation) => evaluation,
             None => evaluate(&solution.x)?,
         };
-        Ok(TrimSolution {
-            controls: TrimControls::from_array([solution.x[0], solution.x[1], solution.x[2], solution.x[3], solution.x[4], solution.x[5]]),
-            induced_inflow: solution.x[6],
-            operating,
-            response,
-            mean_hub_loads,
-            equilibrium,
-            residuals,
-            history: solution.history,
-            evaluations: solution.evaluations,
-        })
+        Ok((solution, evaluation))
     }
 
     /// Momentum theory for the collective and inflow, the drag-over-weight shaft tilt, zero
     /// cyclic, and a tail rotor collective of 0.1 rad.
-    fn starting_point(&self) -> Vec<f64> {
+    pub fn starting_point(&self) -> Vec<f64> {
         let tip = self.flight.omega * self.blade.beam.radius;
         let mu = self.flight.airspeed / tip;
-        let ct = self.thrust_coefficient(self.vehicle.weight);
+        let ct = self.vehicle.weight / self.thrust_scale();
         let lambda_i = crate::inflow::glauert_inflow(ct, mu, 0.0).map(|m| m.lambda_induced).unwrap_or((0.5 * ct).sqrt());
         let drag = 0.5 * self.flight.density * self.flight.airspeed.powi(2) * self.vehicle.flat_plate_area;
-        vec![self.blade.beam.collective, 0.0, 0.0, 0.1, drag / self.vehicle.weight, 0.0, lambda_i]
+        vec![collective_guess(ct, self.solidity, self.blade_lift_slope()), 0.0, 0.0, 0.1, drag / self.vehicle.weight, 0.0, lambda_i]
     }
+}
+
+/// Blade-element momentum collective at 0.75 R for thrust coefficient `ct`:
+/// `6 C_T / (sigma a) + (3/2) sqrt(C_T / 2)` (Johnson, *Helicopter Theory*, 1980, Sec. 2.4).
+fn collective_guess(ct: f64, solidity: f64, lift_slope: f64) -> f64 {
+    6.0 * ct / (solidity * lift_slope) + 1.5 * (0.5 * ct).sqrt()
+}
+
+/// Cosine and sine first harmonics of the tip flap (m) over a revolution, from 24 azimuths.
+fn tip_flap_first_harmonic(blade: &ModalBlade, response: &PeriodicResponse) -> (f64, f64) {
+    let n = 24;
+    let flap: Vec<f64> = (0..n).map(|k| blade.tip(&blade.state(&response.at(std::f64::consts::TAU * k as f64 / n as f64).0)).flap).collect();
+    crate::loads::harmonics::harmonic(&flap, 1)
 }

@@ -3,5 +3,6 @@
 //! iteration history when it fails.
 
 pub mod coupled;
+pub mod power;
 pub mod solver;
 pub mod vehicle;

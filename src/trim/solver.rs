@@ -46,6 +46,8 @@ pub struct Solution {
     pub history: Vec<Iterate>,
     /// Residual evaluations, Jacobian columns included.
     pub evaluations: usize,
+    /// The last Jacobian estimate (Broyden-updated), to start a related solve from.
+    pub jacobian: Option<DMatrix<f64>>,
 }
 
 /// Why the solver stopped without a solution.
@@ -60,7 +62,17 @@ pub enum NewtonError<E: std::fmt::Display> {
 }
 
 /// Solves `residuals(x) = 0` from `x0` (as many residuals as unknowns).
-pub fn solve<E, F>(x0: &[f64], options: &NewtonOptions, mut residuals: F) -> Result<Solution, NewtonError<E>>
+pub fn solve<E, F>(x0: &[f64], options: &NewtonOptions, residuals: F) -> Result<Solution, NewtonError<E>>
+where
+    E: std::fmt::Display,
+    F: FnMut(&[f64]) -> Result<Vec<f64>, E>,
+{
+    solve_from(x0, None, options, residuals)
+}
+
+/// [`solve`] with a first Jacobian estimate (e.g. a related solve's [`Solution::jacobian`]);
+/// should it fail to give a step that reduces the residual, a fresh one is formed.
+pub fn solve_from<E, F>(x0: &[f64], jacobian: Option<DMatrix<f64>>, options: &NewtonOptions, mut residuals: F) -> Result<Solution, NewtonError<E>>
 where
     E: std::fmt::Display,
     F: FnMut(&[f64]) -> Result<Vec<f64>, E>,
@@ -74,10 +86,10 @@ where
     let mut x = DVector::from_column_slice(x0);
     let mut r = eval(&x, 0, &mut evaluations)?;
     let mut history = vec![iterate(&x, &r)];
-    let mut jacobian: Option<DMatrix<f64>> = None;
+    let mut jacobian = jacobian.filter(|j| j.nrows() == x0.len() && j.ncols() == x0.len());
     for iteration in 1..=options.max_iterations {
         if r.amax() < options.tolerance {
-            return Ok(Solution { x: x.as_slice().to_vec(), residuals: r.as_slice().to_vec(), history, evaluations });
+            return Ok(Solution { x: x.as_slice().to_vec(), residuals: r.as_slice().to_vec(), history, evaluations, jacobian });
         }
         let fresh = jacobian.is_none();
         let j = match jacobian.take() {
@@ -112,7 +124,7 @@ where
         }
     }
     if r.amax() < options.tolerance {
-        return Ok(Solution { x: x.as_slice().to_vec(), residuals: r.as_slice().to_vec(), history, evaluations });
+        return Ok(Solution { x: x.as_slice().to_vec(), residuals: r.as_slice().to_vec(), history, evaluations, jacobian });
     }
     Err(NewtonError::NotConverged { reason: format!("{} iterations allowed", options.max_iterations), history })
 }

@@ -49,7 +49,7 @@ fn lag_decay(problem: &TrimProblem, s: &TrimSolution) -> Result<f64, String> {
 
 fn summarize(problem: &TrimProblem, s: &TrimSolution) -> Point {
     let n = 48;
-    let blade = &problem.blade;
+    let blade = &s.blade;
     let azimuths: Vec<f64> = (0..n).map(|k| std::f64::consts::TAU * (k as f64 + 0.5) / n as f64).collect();
     let hub: Vec<_> = azimuths.iter().map(|&p| blade.hub_loads(&s.operating, &s.response, problem.blades, p)).collect();
     let series = |i: usize| hub.iter().map(|h| if i < 3 { h.force[i] } else { h.moment[i - 3] }).collect::<Vec<f64>>();

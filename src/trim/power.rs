@@ -1,0 +1,74 @@
+//! The main rotor's power balance at a trim: shaft power from the hub torque against the power
+//! the blades give the air, split into induced, profile and parasite parts (docs/trim.md,
+//! "Power").
+//!
+//! Over one revolution the blades' kinetic and strain energy is periodic, so the mean shaft
+//! power plus the mean power of the hub force on the rotor moving with the helicopter equals the
+//! mean power of the aerodynamic forces on the air. With `F` the section force on the blade
+//! (blade frame), `v_rel = (U_R, -U_T, -U_P)` the air's velocity relative to the section and
+//! `v_i = (0, 0, -lambda_i Omega R)` the induced velocity (the air's own, in the air's frame):
+//! the blade moves through the air at `v_i - v_rel`, so the power it gives the air is
+//! `-F . (v_i - v_rel) = F_z lambda_i Omega R + F . v_rel`:
+//!
+//! - induced `P_i = N_b mean_psi int F_z lambda_i(r, psi) Omega R dx`;
+//! - profile `P_0 = N_b mean_psi int F . v_rel dx` (the drag times the speed; the lift does no
+//!   work in the relative flow; the apparent-mass forces' work is included here);
+//! - parasite (propulsive) `P_p = -V F_W,x`: the rotor's force along the flight direction times
+//!   the speed (W: x aft; the helicopter flies toward -x_W).
+//!
+//! Then `-M_z Omega = P_i + P_0 + P_p`, the energy form of the rotor's power in forward flight
+//! (Johnson, *Helicopter Theory*, 1980, Ch. 5).
+
+use super::coupled::{TrimProblem, TrimSolution};
+use super::vehicle::hub_to_wind;
+
+/// The terms of the power balance (W).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PowerBalance {
+    /// `-M_z Omega` from the mean hub torque.
+    pub shaft: f64,
+    /// Induced power.
+    pub induced: f64,
+    /// Profile power.
+    pub profile: f64,
+    /// Parasite (propulsive) power.
+    pub parasite: f64,
+    /// Power the pitch controls put into the blades.
+    pub pitch_control: f64,
+}
+
+impl PowerBalance {
+    /// `(P_i + P_0 + P_p) / P_shaft - 1`.
+    pub fn mismatch(&self) -> f64 {
+        (self.induced + self.profile + self.parasite - self.pitch_control) / self.shaft - 1.0
+    }
+}
+
+/// The power balance of a trim, the blade integrals from `samples` azimuths.
+pub fn power_balance(problem: &TrimProblem, s: &TrimSolution, samples: usize) -> PowerBalance {
+    let blade = &s.blade;
+    let omega = problem.flight.omega;
+    let tip = omega * blade.beam.radius;
+    let c = &s.controls;
+    let free = problem.flight.airspeed * c.alpha_s.sin() * c.phi_s.cos() / tip;
+    let (mut induced, mut profile, mut pitch_control) = (0.0, 0.0, 0.0);
+    for k in 0..samples {
+        let psi = std::f64::consts::TAU * k as f64 / samples as f64;
+        let state = blade.state_at(&s.operating, &s.response, psi);
+        for (_, weight, loads, input) in blade.section_loads(&s.operating, psi, &state.q, &state.q_t) {
+            let lambda_i = s.operating.inflow.at(input.r, psi) - free;
+            induced += weight * loads.force.z * lambda_i * tip;
+            profile += weight * (loads.force.x * input.ur - loads.force.y * input.ut - loads.force.z * input.up - loads.moment * input.theta_dot);
+        }
+        pitch_control -= blade.root_loads(&s.operating, &state, psi).moment.x * omega * s.operating.controls.at(psi).1;
+    }
+    let per_rotor = problem.blades as f64 / samples as f64;
+    let force_wind = hub_to_wind(c.alpha_s, c.phi_s) * s.mean_hub_loads.force;
+    PowerBalance {
+        shaft: -s.mean_hub_loads.moment.z * omega,
+        induced: induced * per_rotor,
+        profile: profile * per_rotor,
+        parasite: -problem.flight.airspeed * force_wind.x,
+        pitch_control: pitch_control * per_rotor,
+    }
+}
