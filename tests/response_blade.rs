@@ -62,9 +62,11 @@ fn hover_response_is_axisymmetric_and_cones_up_and_lags_back() {
     }
 }
 
-/// Shaft power from the hub torque equals the aerodynamic power, the induced part (lift tilted
-/// by the inflow angle) plus the profile part (drag), summed over the blades: an identity of
-/// steady hover once the force summation carries the centrifugal and Coriolis forces right.
+/// Shaft power from the hub torque equals the power the sections give the air, the induced part
+/// `F_z lambda Omega R` plus the profile part `-(F_y U_T + F_z U_P)` (force and
+/// velocities in the deflected section's axes), summed over the blades: an identity of steady hover once the force summation carries the
+/// centrifugal and Coriolis forces right and the section force leans with the blade's slopes
+/// as the velocities do (docs/trim.md, "Power").
 #[test]
 fn hover_shaft_power_equals_induced_plus_profile_power() {
     let (blade, blades) = baseline_blade();
@@ -72,13 +74,14 @@ fn hover_shaft_power_equals_induced_plus_profile_power() {
     let response = solve(&blade, &op);
     let psi = 0.3;
     let omega = blade.beam.omega;
+    let tip_speed = omega * blade.beam.radius;
     let shaft = -blade.hub_loads(&op, &response, blades, psi).moment.z * omega;
     let state = blade.state_at(&op, &response, psi);
     let (mut induced, mut profile) = (0.0, 0.0);
-    for (radius, weight, loads, input) in blade.section_loads(&op, psi, &state.q, &state.q_t) {
-        let speed = input.ut.hypot(input.up);
-        induced += weight * omega * radius * loads.lift * input.up / speed;
-        profile += weight * omega * radius * loads.drag * input.ut / speed;
+    for (_, weight, loads, input) in blade.section_loads(&op, psi, &state.q, &state.q_t) {
+        let lambda = op.inflow.at(input.r, psi);
+        induced += weight * loads.force.z * lambda * tip_speed;
+        profile -= weight * (loads.force.y * input.ut + loads.force.z * input.up);
     }
     let aero = blades as f64 * (induced + profile);
     assert!(induced > 0.0 && profile > 0.0);

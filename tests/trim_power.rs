@@ -14,21 +14,22 @@ fn balance(mu: f64) -> flexrotor::trim::power::PowerBalance {
 }
 
 /// Energy conservation over a revolution: shaft power = induced + profile + parasite - pitch
-/// control power (Johnson, Helicopter Theory, 1980, Ch. 5), to 1% in forward flight.
-/// Known to fail: measured -1.5% at mu = 0, -5.6% at 0.30 and -8.2% at 0.35 (docs/trim.md,
-/// "Power"); kept as the acceptance test of the open issue.
+/// control power (Johnson, Helicopter Theory, 1980, Ch. 5); acceptance 1% in forward flight,
+/// measured -2e-4 at mu = 0.35 (the time discretization's), so held to 1e-3 here.
 #[test]
-#[ignore = "the balance misses by 8% at mu = 0.35: open, see docs/trim.md \"Power\""]
 fn shaft_power_equals_induced_profile_and_parasite_power() {
-    let b = balance(0.35);
-    assert!(b.induced > 0.0 && b.profile > 0.0 && b.parasite > 0.0, "{b:?}");
-    assert!(b.mismatch().abs() < 0.01, "{b:?}: mismatch {:.4}", b.mismatch());
+    for mu in [0.2, 0.35] {
+        let b = balance(mu);
+        assert!(b.induced > 0.0 && b.profile > 0.0 && b.parasite > 0.0, "{b:?}");
+        assert!(b.mismatch().abs() < 1e-3, "mu = {mu}: {b:?}: mismatch {:.2e}", b.mismatch());
+    }
 }
 
-/// In hover there is no parasite power and the parts are positive.
+/// In the trimmed hover (with cyclic) there is no parasite power and the balance holds too.
 #[test]
 fn hover_power_has_no_parasite_part() {
     let b = balance(0.0);
     assert!(b.induced > 0.0 && b.profile > 0.0, "{b:?}");
     assert!(b.parasite.abs() < 1e-9 * b.shaft, "{b:?}");
+    assert!(b.mismatch().abs() < 1e-3, "{b:?}: mismatch {:.2e}", b.mismatch());
 }

@@ -19,8 +19,9 @@
 //! velocity-squared inertia terms are dropped (second order in the modal rates).
 //!
 //! Section velocities (Johnson, *Helicopter Theory*, 1980, Sec. 5.2 and 5.12, small elastic
-//! slopes): `U_T = Omega (x + u) + mu Omega R (sin psi + v' cos psi) + v_t`, `U_P = lambda Omega R + w_t +
-//! mu Omega R cos psi (w' + beta_p)`, `U_R = mu Omega R cos psi`, pitch `theta_0 + phi`. The section
+//! slopes): `U_T = Omega (x + u) + mu Omega R sin psi + v' U_r + v_t`, `U_P = lambda Omega R + w_t +
+//! mu Omega R beta_p cos psi + w' U_r` with the air's radial velocity past the section
+//! `U_r = mu Omega R cos psi + Omega v - u_t`, `U_R = mu Omega R cos psi`, pitch `theta_0 + phi`. The section
 //! force acts in the deflected section: `F_x = -v' F_y - w' F_z` (the lift leans inboard with the
 //! flap slope, the tilt of the thrust with the tip-path plane). The
 //! apparent-mass terms take the rigid pitch acceleration and the rigid-body parts of U_T' and
@@ -233,9 +234,12 @@ impl ModalBlade {
         let slope = field(q, 4) + self.beam.precone;
         let (pitch, pitch_psi, pitch_psipsi) = op.controls.at(psi);
         let twist = self.beam.pretwist * (r - 0.75);
+        // The air's radial velocity past the section: the free stream's, and the section's own
+        // (the lagged section sweeps radially through the air at -Omega v, plus u_t).
+        let radial = op.mu * tip_speed * cos_p + omega * field(q, 1) - field(q_t, 0);
         let input = SectionInput {
-            ut: omega * (st.radius + field(q, 0)) + op.mu * tip_speed * (sin_p + cos_p * field(q, 2)) + field(q_t, 1),
-            up: op.inflow.at(r, psi) * tip_speed + field(q_t, 3) + op.mu * tip_speed * cos_p * slope,
+            ut: omega * (st.radius + field(q, 0)) + op.mu * tip_speed * sin_p + field(q, 2) * radial + field(q_t, 1),
+            up: op.inflow.at(r, psi) * tip_speed + field(q_t, 3) + op.mu * tip_speed * cos_p * self.beam.precone + field(q, 4) * radial,
             ur: op.mu * tip_speed * cos_p,
             theta: pitch + twist + field(q, 5),
             theta_dot: omega * pitch_psi + field(q_t, 5),

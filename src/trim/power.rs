@@ -5,18 +5,22 @@
 //! Over one revolution the blades' kinetic and strain energy is periodic, so the mean shaft
 //! power plus the mean power of the hub force on the rotor moving with the helicopter equals the
 //! mean power of the aerodynamic forces on the air. With `F` the section force on the blade
-//! (blade frame), `v_rel = (U_R, -U_T, -U_P)` the air's velocity relative to the section and
+//! (blade frame), `v_rel` the air's velocity relative to the section (in the deflected section,
+//! whose axes the force components `F_y`, `F_z` and the velocities `U_T`, `U_P` refer to,
+//! `F . v_rel = -F_y U_T - F_z U_P`; the radial drag of yawed flow is not counted) and
 //! `v_i = (0, 0, -lambda_i Omega R)` the induced velocity (the air's own, in the air's frame):
 //! the blade moves through the air at `v_i - v_rel`, so the power it gives the air is
 //! `-F . (v_i - v_rel) = F_z lambda_i Omega R + F . v_rel`:
 //!
 //! - induced `P_i = N_b mean_psi int F_z lambda_i(r, psi) Omega R dx`;
-//! - profile `P_0 = N_b mean_psi int F . v_rel dx` (the drag times the speed; the lift does no
-//!   work in the relative flow; the apparent-mass forces' work is included here);
+//! - profile `P_0 = N_b mean_psi int (F . v_rel - M theta') dx` (the drag times the speed; the
+//!   lift does no work in the relative flow; the apparent-mass forces' and the section moment's
+//!   work on the pitch rate `theta'` are included here);
 //! - parasite (propulsive) `P_p = -V F_W,x`: the rotor's force along the flight direction times
-//!   the speed (W: x aft; the helicopter flies toward -x_W).
+//!   the speed (W: x aft; the helicopter flies toward -x_W);
+//! - pitch control `P_c = -N_b mean_psi M_x,root theta'_rigid`, the pitch links' work.
 //!
-//! Then `-M_z Omega = P_i + P_0 + P_p`, the energy form of the rotor's power in forward flight
+//! Then `-M_z Omega = P_i + P_0 + P_p - P_c`, the energy form of the rotor's power in forward flight
 //! (Johnson, *Helicopter Theory*, 1980, Ch. 5).
 
 use super::coupled::{TrimProblem, TrimSolution};
@@ -58,7 +62,7 @@ pub fn power_balance(problem: &TrimProblem, s: &TrimSolution, samples: usize) ->
         for (_, weight, loads, input) in blade.section_loads(&s.operating, psi, &state.q, &state.q_t) {
             let lambda_i = s.operating.inflow.at(input.r, psi) - free;
             induced += weight * loads.force.z * lambda_i * tip;
-            profile += weight * (loads.force.x * input.ur - loads.force.y * input.ut - loads.force.z * input.up - loads.moment * input.theta_dot);
+            profile -= weight * (loads.force.y * input.ut + loads.force.z * input.up + loads.moment * input.theta_dot);
         }
         pitch_control -= blade.root_loads(&s.operating, &state, psi).moment.x * omega * s.operating.controls.at(psi).1;
     }
