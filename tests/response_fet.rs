@@ -2,7 +2,7 @@
 //! same equations in time until periodic (two independent methods).
 
 use faer::Mat;
-use flexrotor::response::fet::{FetOptions, ResponseError, SecondOrderSystem, gauss_legendre, solve_periodic};
+use flexrotor::response::fet::{FetOptions, ResponseError, SecondOrderSystem, gauss_legendre, solve_periodic, solve_periodic_reusing};
 
 /// `q'' + 2 zeta w q' + w^2 q + beta q^3 = A cos psi + B sin 2 psi + delta cos(psi) q` for one
 /// degree of freedom: linear, Duffing-nonlinear or parametrically excited.
@@ -152,5 +152,26 @@ fn failure_reports_the_residual_history() {
         }
         ResponseError::Singular(_) => {}
         other => panic!("unexpected {other}"),
+    }
+}
+
+/// Chord iterations with the factorized matrix of a nearby system (a warm start in a nearby
+/// condition) reach the same periodic solution as full Newton from rest, without a Jacobian
+/// assembly, and a matrix too far away is replaced by a fresh one.
+#[test]
+fn reusing_a_nearby_newton_matrix_reaches_the_same_solution() {
+    let options = FetOptions { elements: 12, ..FetOptions::default() };
+    let near = Oscillator::new(1.3, 0.08, 0.8, 0.0);
+    let mut matrix = None;
+    let first = solve_periodic_reusing(&near, &options, None, &mut matrix).unwrap();
+    assert!(matrix.is_some());
+    for beta in [0.81, 3.0] {
+        let system = Oscillator::new(1.3, 0.08, beta, 0.0);
+        let reference = solve_periodic(&system, &options, None).unwrap();
+        let reused = solve_periodic_reusing(&system, &options, Some(&first), &mut matrix).unwrap();
+        for k in 0..36 {
+            let psi = std::f64::consts::TAU * k as f64 / 36.0;
+            assert!((reused.at(psi).0[0] - reference.at(psi).0[0]).abs() < 1e-9, "beta {beta}, psi {psi}");
+        }
     }
 }

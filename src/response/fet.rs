@@ -254,6 +254,27 @@ pub fn solve_periodic<S: SecondOrderSystem>(
     options: &FetOptions,
     initial: Option<&PeriodicResponse>,
 ) -> Result<PeriodicResponse, ResponseError> {
+    solve_periodic_reusing(system, options, initial, &mut None)
+}
+
+/// A factorized Newton matrix of the discrete residual, kept from one solve to start a related
+/// one (a warm start in a nearby condition) with chord iterations.
+pub struct NewtonMatrix {
+    size: usize,
+    lu: faer::linalg::solvers::PartialPivLu<f64>,
+}
+
+/// [`solve_periodic`] that first iterates with the factorized matrix `matrix` of an earlier
+/// solve (chord, or modified Newton, steps: no Jacobian assembly), accepting a step only while
+/// it at least halves the residual norm, and otherwise assembles and factorizes the exact
+/// Jacobian, which it leaves in `matrix` for the next solve. Converged, as in
+/// [`solve_periodic`], when a step's largest entry is below the tolerance.
+pub fn solve_periodic_reusing<S: SecondOrderSystem>(
+    system: &S,
+    options: &FetOptions,
+    initial: Option<&PeriodicResponse>,
+    matrix: &mut Option<NewtonMatrix>,
+) -> Result<PeriodicResponse, ResponseError> {
     if options.elements == 0 || options.order == 0 {
         return Err(ResponseError::Settings { elements: options.elements, order: options.order });
     }
@@ -266,26 +287,44 @@ pub fn solve_periodic<S: SecondOrderSystem>(
             .collect(),
         _ => vec![0.0; size],
     };
+    let mut stale = !matrix.as_ref().is_some_and(|m| m.size == size);
+    let mut residual = assemble(system, grid, &x, false).0;
     let mut history = Vec::new();
     for _ in 0..options.max_iterations {
-        let (residual, jacobian) = assemble(system, grid, &x, true);
         let norm = l2(&residual);
         history.push(norm);
         if !norm.is_finite() {
             return Err(ResponseError::Singular(format!("the residual is not finite ({norm})")));
         }
+        let fresh = stale;
+        if fresh {
+            let jacobian = assemble(system, grid, &x, true).1.expect("assembled with the Jacobian");
+            *matrix = Some(NewtonMatrix { size, lu: jacobian.partial_piv_lu() });
+            stale = false;
+        }
+        let lu = &matrix.as_ref().expect("factorized above").lu;
         let rhs = Mat::from_fn(size, 1, |i, _| -residual[i]);
-        let step = jacobian.expect("assembled with the Jacobian").partial_piv_lu().solve(&rhs);
+        let step = lu.solve(&rhs);
         let step: Vec<f64> = (0..size).map(|i| step[(i, 0)]).collect();
         if step.iter().any(|s| !s.is_finite()) {
             return Err(ResponseError::Singular("the Newton matrix is singular".into()));
         }
-        // Convergence is judged on the full Newton step, never on a damped one.
+        // Convergence is judged on a full (Newton or chord) step, never on a damped one.
         let step_size = step.iter().fold(0.0_f64, |m, s| m.max(s.abs()));
         let scale = x.iter().map(|v| v.abs()).fold(1.0_f64, f64::max);
-        x = line_search(system, grid, &x, &step, norm);
+        if fresh {
+            (x, residual) = line_search(system, grid, &x, &step, norm);
+        } else {
+            let trial: Vec<f64> = x.iter().zip(&step).map(|(a, s)| a + s).collect();
+            let trial_residual = assemble(system, grid, &trial, false).0;
+            if l2(&trial_residual) >= 0.5 * norm {
+                stale = true; // the old matrix no longer contracts: assemble afresh
+                continue;
+            }
+            (x, residual) = (trial, trial_residual);
+        }
         if step_size <= options.tolerance * scale {
-            history.push(l2(&assemble(system, grid, &x, false).0));
+            history.push(l2(&residual));
             return Ok(PeriodicResponse { dofs: n, elements: grid.elements, order: grid.order, nodal: x, residual_history: history });
         }
     }
@@ -296,13 +335,15 @@ fn l2(v: &[f64]) -> f64 {
     v.iter().map(|r| r * r).sum::<f64>().sqrt()
 }
 
-/// Backtracking: halve the Newton step until the residual norm decreases (at most 10 times).
-fn line_search<S: SecondOrderSystem>(system: &S, grid: Grid, x: &[f64], step: &[f64], norm: f64) -> Vec<f64> {
+/// Backtracking: halve the Newton step until the residual norm decreases (at most 10 times);
+/// the new point and its residual.
+fn line_search<S: SecondOrderSystem>(system: &S, grid: Grid, x: &[f64], step: &[f64], norm: f64) -> (Vec<f64>, Vec<f64>) {
     let mut alpha = 1.0;
     loop {
         let trial: Vec<f64> = x.iter().zip(step).map(|(a, s)| a + alpha * s).collect();
-        if alpha < 1e-3 || l2(&assemble(system, grid, &trial, false).0) < norm {
-            return trial;
+        let residual = assemble(system, grid, &trial, false).0;
+        if alpha < 1e-3 || l2(&residual) < norm {
+            return (trial, residual);
         }
         alpha *= 0.5;
     }

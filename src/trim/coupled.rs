@@ -28,7 +28,7 @@ use crate::case::Case;
 use crate::inflow::DreesInflow;
 use crate::loads::hub::HubLoads;
 use crate::response::blade::{InflowField, ModalBlade, Operating, PitchControls};
-use crate::response::fet::{FetOptions, PeriodicResponse, solve_periodic};
+use crate::response::fet::{FetOptions, NewtonMatrix, PeriodicResponse, solve_periodic, solve_periodic_reusing};
 use crate::response::unsteady::leishman_beddoes_correction;
 
 use super::solver::{Iterate, NewtonError, NewtonOptions, Solution, solve_from};
@@ -374,12 +374,14 @@ impl TrimProblem {
         R: Fn(&[f64], &Operating, &ModalBlade, &PeriodicResponse, &HubLoads) -> Vec<f64>,
     {
         let warm: RefCell<Option<PeriodicResponse>> = RefCell::new(None);
+        let matrix: RefCell<Option<NewtonMatrix>> = RefCell::new(None);
         let last: RefCell<Option<(Vec<f64>, Evaluation)>> = RefCell::new(None);
         let evaluate = |x: &[f64]| -> Result<Evaluation, TrimError> {
             let op = operating(x)?;
             let problem = blade.problem(&op);
-            // Warm start from the last response; should that fail, once more from rest.
-            let response = solve_periodic(&problem, &self.fet, warm.borrow().as_ref())
+            // Warm start from the last response and its Newton matrix; should that fail, once
+            // more from rest.
+            let response = solve_periodic_reusing(&problem, &self.fet, warm.borrow().as_ref(), &mut matrix.borrow_mut())
                 .or_else(|_| solve_periodic(&problem, &FetOptions { max_iterations: 100, ..self.fet.clone() }, None))
                 .map_err(|e| TrimError::Evaluation(e.to_string()))?;
             let hub = self.mean_hub_loads(blade, &op, &response);
