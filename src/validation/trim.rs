@@ -224,12 +224,21 @@ fn forward_flight_table(sweeps: &[Vec<(f64, Result<Point, String>)>]) -> String 
     let _ = write!(
         out,
         "\nThe antisymmetric blade against the pretwisted baseline: 4/rev roll moment {:+.1}%, pitch \
-         moment {:+.1}% (the paper: about 15% lower). This does not reproduce the paper's trend and \
-         is not explained yet. The first suspect is the comparison blade: the paper does not print \
-         its pretwist and ours (-5 deg linear) is a choice; the 4/rev moments of the untwisted \
-         baseline are 50% above the twisted one's, so the comparison is sensitive to it. \
-         Unsteady aerodynamics and dynamic inflow, which the paper's response includes in part, are \
-         not in these trims yet.\n\n",
+         moment {:+.1}% (the paper: about 15% lower). What sets the sign is the comparison blade's \
+         pretwist, which the paper does not print (ours, -5 deg linear, is a choice): trimmed at \
+         mu = 0.35, C_T/sigma = 0.07 (`flexrotor trim` on copies of cases/baseline_twisted.toml), \
+         the baseline's 4/rev roll and pitch moments over the steady torque fall steadily with its \
+         linear pretwist, 0.087/0.092 untwisted, 0.074/0.079 at -2.5 deg, 0.062/0.066 at -5, \
+         0.049/0.053 at -7.5 and 0.037/0.040 at -10, so the antisymmetric blade (0.067/0.071) is \
+         -23%, -10%, +8%, +36% and +81% against them: it matches a linear pretwist of about -4 deg \
+         although its tip twists -5 deg, and the paper's -15% corresponds to a comparison blade \
+         of about -1.5 deg. The reason is the shape of the extension-torsion twist: its rate is \
+         K14/GJ times the local tension, largest at the root and zero at the tip, so on a uniform \
+         blade (tension as 1 - r^2) the twist \
+         goes as (3r - r^3)/2 of the tip's, and outboard of 0.75 R, where the 4/rev loads arise, \
+         the blade is twisted only about 0.4 deg against 1.25 deg for the linear blade. With \
+         Leishman-Beddoes aerodynamics (docs/trim.md) the difference at -5 deg is +3%. Not tuned: \
+         the comparison blade stays at -5 deg.\n\n",
         change(3),
         change(4)
     );
