@@ -164,7 +164,8 @@ fn parse_mu(text: &str) -> Result<Vec<f64>, String> {
         [mu] => Ok(vec![mu]),
         [first, last, step] if step > 0.0 && last >= first => {
             let count = ((last - first) / step + 1e-9).floor() as usize + 1;
-            Ok((0..count).map(|k| first + k as f64 * step).collect())
+            // Rounded to 1e-9 so that 0.15 prints as 0.15, not 0.15000000000000002.
+            Ok((0..count).map(|k| ((first + k as f64 * step) * 1e9).round() / 1e9).collect())
         }
         [_, _, _] => Err(bad("the step must be positive and LAST not below FIRST")),
         _ => Err(bad("expected one number or three separated by ':'")),
