@@ -57,12 +57,12 @@ fn trim_json_and_plots_have_the_documented_shape() {
     let doc = json(&["trim", "baseline", "--mu", "0.1", "--json", "--plots", dir.to_str().unwrap()]);
     assert_eq!(doc["converged"], true);
     assert!(doc["iterations"].as_u64().unwrap() > 0);
-    assert_eq!(doc["residuals"].as_array().unwrap().len(), 7);
-    assert_eq!(doc["hub"]["names"][0], "hub.Fx");
-    assert_eq!(doc["hub"]["values"].as_array().unwrap().len(), 72);
-    assert_eq!(doc["tip"]["values"].as_array().unwrap().len(), 72);
+    assert_eq!(doc["residuals"].as_object().unwrap().len(), 7);
+    for key in ["hub.Fx", "hub.Fy", "hub.Fz", "hub.Mx", "hub.My", "hub.Mz", "tip.flap_m", "tip.lag_m", "tip.twist_deg", "root.My", "azimuth_deg"] {
+        assert_eq!(doc[key].as_array().unwrap().len(), 72, "{key}");
+    }
     assert!(doc["power_w"]["main_rotor"].as_f64().unwrap() > 0.0);
-    for file in ["baseline_tip_deflections.svg", "baseline_root_loads.svg"] {
+    for file in ["baseline_mu0.100_tip_deflections.svg", "baseline_mu0.100_root_moments.svg", "baseline_mu0.100_root_shears.svg", "baseline_mu0.100_hub_4per_rev.svg"] {
         assert!(std::fs::metadata(dir.join(file)).unwrap().len() > 1000, "{file}");
     }
     let _ = std::fs::remove_dir_all(&dir);
