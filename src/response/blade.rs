@@ -19,8 +19,11 @@
 //! velocity-squared inertia terms are dropped (second order in the modal rates).
 //!
 //! Section velocities (Johnson, *Helicopter Theory*, 1980, Sec. 5.2 and 5.12, small elastic
-//! slopes): `U_T = Omega (x + u) + mu Omega R sin psi + v_t`, `U_P = lambda Omega R + w_t +
-//! mu Omega R cos psi (w' + beta_p)`, `U_R = mu Omega R cos psi`, pitch `theta_0 + phi`. The
+//! slopes): `U_T = Omega (x + u) + mu Omega R sin psi + v' U_r + v_t`, `U_P = lambda Omega R + w_t +
+//! mu Omega R beta_p cos psi + w' U_r` with the air's radial velocity past the section
+//! `U_r = mu Omega R cos psi + Omega v - u_t`, `U_R = mu Omega R cos psi`, pitch `theta_0 + phi`. The section
+//! force acts in the deflected section: `F_x = -v' F_y - w' F_z` (the lift leans inboard with the
+//! flap slope, the tilt of the thrust with the tip-path plane). The
 //! apparent-mass terms take the rigid pitch acceleration and the rigid-body parts of U_T' and
 //! U_P'; the elastic accelerations they would add (an added mass of about 2% of the blade's in
 //! flap) are left out.
@@ -102,6 +105,8 @@ pub struct TipDeflections {
 /// An aerodynamic station: one element quadrature point.
 #[derive(Clone, Debug)]
 pub(crate) struct Station {
+    /// Position in [`ModalBlade`]'s station list.
+    pub(crate) index: usize,
     pub(crate) element: usize,
     /// Distance from the rotation axis (m).
     pub(crate) radius: f64,
@@ -154,6 +159,9 @@ pub struct ModalBlade {
     /// Section aerodynamics (uniform chord and airfoil).
     pub aero: SectionParameters,
     pub(crate) stations: Vec<Station>,
+    /// A periodic correction added to the quasi-steady section loads of every station (the
+    /// "delta airloads" of an unsteady model, [`super::unsteady`]); none by default.
+    pub airload_correction: Option<std::sync::Arc<super::unsteady::AirloadCorrection>>,
 }
 
 impl ModalBlade {
@@ -168,7 +176,7 @@ impl ModalBlade {
         let modal_gyroscopic = gyroscopic_expansion(&beam, &equilibrium, &basis);
         let residual = ModalResidual::new(&beam, &equilibrium, &basis);
         let stations = stations(&beam, &equilibrium, &basis);
-        Ok(Self { beam, equilibrium, modes, basis, modal_mass, modal_gyroscopic, residual, aero, stations })
+        Ok(Self { beam, equilibrium, modes, basis, modal_mass, modal_gyroscopic, residual, aero, stations, airload_correction: None })
     }
 
     /// Number of modes.
@@ -253,7 +261,8 @@ impl ModalBlade {
         f
     }
 
-    /// Section loads (blade frame, per unit span) at a station and the kinematic input used.
+    /// Section loads (blade frame, per unit span) at a station and the kinematic input used,
+    /// the airload correction included.
     pub(crate) fn station_loads(&self, st: &Station, op: &Operating, psi: f64, q: &[f64], q_t: &[f64]) -> (crate::aero::SectionLoads, SectionInput) {
         self.loads_from_fields(st, op, psi, &st.values(q), &st.values(q_t))
     }
@@ -268,9 +277,12 @@ impl ModalBlade {
         let slope = field(x, 4) + self.beam.precone;
         let (pitch, pitch_psi, pitch_psipsi) = op.controls.at(psi);
         let twist = self.beam.pretwist * (r - 0.75);
+        // The air's radial velocity past the section: the free stream's, and the section's own
+        // (the lagged section sweeps radially through the air at -Omega v, plus u_t).
+        let radial = op.mu * tip_speed * cos_p + omega * field(x, 1) - field(x_t, 0);
         let input = SectionInput {
-            ut: omega * (st.radius + field(x, 0)) + op.mu * tip_speed * sin_p + field(x_t, 1),
-            up: op.inflow.at(r, psi) * tip_speed + field(x_t, 3) + op.mu * tip_speed * cos_p * slope,
+            ut: omega * (st.radius + field(x, 0)) + op.mu * tip_speed * sin_p + field(x, 2) * radial + field(x_t, 1),
+            up: op.inflow.at(r, psi) * tip_speed + field(x_t, 3) + op.mu * tip_speed * cos_p * self.beam.precone + field(x, 4) * radial,
             ur: op.mu * tip_speed * cos_p,
             theta: pitch + twist + field(x, 5),
             theta_dot: omega * pitch_psi + field(x_t, 5),
@@ -279,7 +291,14 @@ impl ModalBlade {
             up_dot: -op.mu * tip_speed * omega * sin_p * slope,
             r,
         };
-        (quasi_steady_loads(&self.aero, &input), input)
+        let mut loads = quasi_steady_loads(&self.aero, &input);
+        if let Some(correction) = &self.airload_correction {
+            correction.add_to(st.index, psi, &mut loads);
+        }
+        // The section force acts in the deflected section: its chordwise and normal parts lean
+        // inboard with the lag and flap slopes (the same slopes that turn U_R into U_T and U_P).
+        loads.force.x -= field(x, 2) * loads.force.y + field(x, 4) * loads.force.z;
+        (loads, input)
     }
 
     /// Tip flap `w` (m, + up), lag `v` (m, + lead) and elastic twist `phi` (rad, + nose up)
@@ -334,10 +353,11 @@ fn stations(beam: &BeamModel, q0: &[f64], basis: &Mat<f64>) -> Vec<Station> {
     let l = beam.element_length();
     (0..beam.elements())
         .flat_map(|e| {
-            GAUSS_4.iter().map(move |&(xi, w)| {
+            GAUSS_4.iter().enumerate().map(move |(k, &(xi, w))| {
                 let fields = element::kinetic_fields(xi * l, l);
-                let modal = Mat::from_fn(KINETIC_FIELDS, basis.ncols(), |r, k| (0..ELEMENT_DOFS).map(|i| fields[(r, i)] * basis[(assembly::global_index(e, i), k)]).sum());
-                let mut st = Station { element: e, radius: beam.hub_length + (e as f64 + xi) * l, weight: w * l, fields, modal, reference: [0.0; KINETIC_FIELDS] };
+                let modal = Mat::from_fn(KINETIC_FIELDS, basis.ncols(), |r, m| (0..ELEMENT_DOFS).map(|i| fields[(r, i)] * basis[(assembly::global_index(e, i), m)]).sum());
+                let radius = beam.hub_length + (e as f64 + xi) * l;
+                let mut st = Station { index: e * GAUSS_4.len() + k, element: e, radius, weight: w * l, fields, modal, reference: [0.0; KINETIC_FIELDS] };
                 st.reference = st.values(q0);
                 st
             })

@@ -5,3 +5,4 @@ pub mod blade;
 pub mod fet;
 pub mod loads;
 mod modal_residual;
+pub mod unsteady;

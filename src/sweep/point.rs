@@ -151,14 +151,14 @@ fn trim_outputs(problem: &TrimProblem, s: &TrimSolution) -> Vec<Cell> {
     cells.push(Cell::Number(s.induced_inflow));
     cells.push(Cell::Number(s.mean_hub_loads.force.z / thrust_scale));
     cells.push(Cell::Number(-s.mean_hub_loads.moment.z * omega / 1e3));
-    cells.push(Cell::Number(s.equilibrium.tail_rotor.power / 1e3));
+    cells.push(s.equilibrium.as_ref().map_or(Cell::Empty, |e| Cell::Number(e.tail_rotor.power / 1e3)));
     cells.extend(hub_harmonic_amplitudes(problem, s, problem.blades).map(Cell::Number));
     cells
 }
 
 /// Amplitudes of harmonic `n` of the six hub loads (N, N m; frame H).
 fn hub_harmonic_amplitudes(problem: &TrimProblem, s: &TrimSolution, n: usize) -> [f64; 6] {
-    let hub: Vec<_> = (0..HUB_SAMPLES).map(|k| problem.blade.hub_loads(&s.operating, &s.response, problem.blades, std::f64::consts::TAU * k as f64 / HUB_SAMPLES as f64)).collect();
+    let hub: Vec<_> = (0..HUB_SAMPLES).map(|k| s.blade.hub_loads(&s.operating, &s.response, problem.blades, std::f64::consts::TAU * k as f64 / HUB_SAMPLES as f64)).collect();
     std::array::from_fn(|i| {
         let series: Vec<f64> = hub.iter().map(|h| if i < 3 { h.force[i] } else { h.moment[i - 3] }).collect();
         let (a, b) = harmonic(&series, n);
