@@ -1,0 +1,571 @@
+//! One FMU instance without FFI: the FMI state machine (FMI 2.0 sections 3.2.3 and 4.2.4,
+//! FMI 3.0 section 4.2.3), value access by value reference, Co-Simulation steps and the Model
+//! Exchange state interface, all over [`flexrotor::sim::Rotor`]. The fmi2 and fmi3 adapters
+//! only convert arguments and statuses.
+
+use std::path::PathBuf;
+
+use flexrotor::sim::{Rotor, RotorInputs, RotorOutputs};
+use flexrotor::trim::coupled::TrimProblem;
+use flexrotor::trim::solver::NewtonOptions;
+
+use crate::parameters::{Mode, Parameters, check_real};
+use crate::problem::Problem;
+use crate::variables::{
+    DERIVATIVE_VR, INPUTS, MAX_BLADES, MAX_MODES, OUTPUTS, Output, STATE_SLOTS, STATE_VR, TRIM_RESULTS, vr,
+};
+
+/// Which FMI interface the instance serves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    /// The FMU marches itself between communication points.
+    CoSimulation,
+    /// The importer integrates the states.
+    ModelExchange,
+}
+
+/// Where the instance is in the FMI state machine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    /// After instantiation or reset: parameters and inputs may be set.
+    Instantiated,
+    /// Between enter and exit of initialization mode.
+    Initialization,
+    /// Co-Simulation after initialization: ready for a step.
+    StepComplete,
+    /// Model Exchange event mode.
+    Event,
+    /// Model Exchange continuous-time mode.
+    ContinuousTime,
+    /// After terminate.
+    Terminated,
+    /// A step or an evaluation failed: only getters, state restore, reset and free remain.
+    Failed,
+}
+
+impl Phase {
+    const ALL: [Phase; 7] =
+        [Phase::Instantiated, Phase::Initialization, Phase::StepComplete, Phase::Event, Phase::ContinuousTime, Phase::Terminated, Phase::Failed];
+
+    fn code(self) -> u8 {
+        Self::ALL.iter().position(|p| *p == self).unwrap_or(0) as u8
+    }
+
+    fn from_code(code: u8) -> Option<Self> {
+        Self::ALL.get(code as usize).copied()
+    }
+
+    fn after_initialization(self) -> bool {
+        matches!(self, Phase::StepComplete | Phase::Event | Phase::ContinuousTime | Phase::Terminated | Phase::Failed)
+    }
+}
+
+/// One instance: parameters, inputs, the marching rotor once initialized, the trim results.
+/// `Clone` is the FMU state of `fmi2GetFMUstate` / `fmi3GetFMUState`.
+#[derive(Clone)]
+pub struct Instance {
+    interface: Interface,
+    resources: Option<PathBuf>,
+    phase: Phase,
+    parameters: Parameters,
+    inputs: [f64; 8],
+    start_time: f64,
+    rotor: Option<Rotor>,
+    /// The parameters the rotor was built with.
+    built_with: Option<Parameters>,
+    /// Outputs at the current time, state and inputs, once asked for.
+    outputs: Option<RotorOutputs>,
+    trim: [f64; TRIM_RESULTS.len()],
+}
+
+fn sim_error(context: &str) -> impl Fn(flexrotor::sim::SimError) -> Problem + '_ {
+    move |e| Problem::error(format!("{context}: {e}"))
+}
+
+impl Instance {
+    /// A fresh instance; `resources` is the unpacked FMU's resources/ folder, if known.
+    pub fn new(interface: Interface, resources: Option<PathBuf>) -> Self {
+        let inputs = std::array::from_fn(|i| match INPUTS[i].kind {
+            crate::variables::Kind::Real { start, .. } => start.unwrap_or(0.0),
+            _ => 0.0,
+        });
+        Self {
+            interface,
+            resources,
+            phase: Phase::Instantiated,
+            parameters: Parameters::default(),
+            inputs,
+            start_time: 0.0,
+            rotor: None,
+            built_with: None,
+            outputs: None,
+            trim: [0.0; TRIM_RESULTS.len()],
+        }
+    }
+
+    /// The phase.
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The interface.
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// The parameters.
+    pub fn parameters(&self) -> &Parameters {
+        &self.parameters
+    }
+
+    /// Simulated time (s): the rotor's once built, else the start time.
+    pub fn time(&self) -> f64 {
+        self.rotor.as_ref().map_or(self.start_time, Rotor::time)
+    }
+
+    fn expect(&self, call: &str, allowed: &[Phase]) -> Result<(), Problem> {
+        if allowed.contains(&self.phase) {
+            Ok(())
+        } else {
+            Err(Problem::error(format!("{call} called in phase {:?}: allowed in {allowed:?}", self.phase)))
+        }
+    }
+
+    /// FMI 2 `setupExperiment` / the start time of FMI 3 `enterInitializationMode`.
+    pub fn setup_experiment(&mut self, start_time: f64) -> Result<(), Problem> {
+        self.expect("setupExperiment", &[Phase::Instantiated])?;
+        if !start_time.is_finite() {
+            return Err(Problem::error(format!("start time = {start_time}: must be finite")));
+        }
+        self.start_time = start_time;
+        Ok(())
+    }
+
+    /// Enters initialization mode.
+    pub fn enter_initialization(&mut self) -> Result<(), Problem> {
+        self.expect("enterInitializationMode", &[Phase::Instantiated])?;
+        self.phase = Phase::Initialization;
+        Ok(())
+    }
+
+    /// Leaves initialization mode: the rotor is built (and trimmed in `trim` mode) if it is not
+    /// yet, and the instance is ready to step (CS) or in event mode (ME).
+    pub fn exit_initialization(&mut self) -> Result<(), Problem> {
+        self.expect("exitInitializationMode", &[Phase::Initialization])?;
+        self.prepare()?;
+        self.phase = match self.interface {
+            Interface::CoSimulation => Phase::StepComplete,
+            Interface::ModelExchange => Phase::Event,
+        };
+        Ok(())
+    }
+
+    /// Terminates: only getters, reset and free remain.
+    pub fn terminate(&mut self) -> Result<(), Problem> {
+        self.expect("terminate", &[Phase::StepComplete, Phase::Event, Phase::ContinuousTime, Phase::Failed])?;
+        self.phase = Phase::Terminated;
+        Ok(())
+    }
+
+    /// Marks the instance failed (after a caught panic): only getters, restore, reset, free.
+    pub fn mark_failed(&mut self) {
+        self.phase = Phase::Failed;
+    }
+
+    /// Back to the state after instantiation (parameters at their start values).
+    pub fn reset(&mut self) {
+        *self = Self::new(self.interface, self.resources.take());
+    }
+
+    /// Builds the rotor for the current parameters unless it already is (and in trim mode
+    /// trims it); the inputs are applied.
+    fn prepare(&mut self) -> Result<(), Problem> {
+        if self.built_with.as_ref() != Some(&self.parameters) {
+            self.build()?;
+        }
+        self.apply_inputs()
+    }
+
+    fn build(&mut self) -> Result<(), Problem> {
+        let case = self.parameters.case(self.resources.as_deref())?;
+        let options = self.parameters.sim_options();
+        if self.interface == Interface::ModelExchange {
+            let blades = case.rotor.as_ref().map_or(0, |r| r.blades);
+            if blades > MAX_BLADES {
+                return Err(Problem::error(format!(
+                    "`case` = \"{}\": {blades} blades; Model Exchange holds at most {MAX_BLADES} (use Co-Simulation)",
+                    self.parameters.case
+                )));
+            }
+        }
+        let mut rotor = Rotor::new(&case, &options).map_err(sim_error("cannot build the rotor"))?;
+        self.trim = [0.0; TRIM_RESULTS.len()];
+        if self.parameters.mode() == Mode::Trim {
+            let airspeed = self.inputs[5];
+            let tip_speed = case.blade.omega * case.blade.radius;
+            let mu = airspeed / tip_speed;
+            let problem = TrimProblem::new(&case, mu, options.density, options.modes)
+                .map_err(|e| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
+            let trim = problem
+                .solve(&NewtonOptions::default())
+                .map_err(|e| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
+            rotor.start_from_trim(&trim).map_err(sim_error("starting from the trim"))?;
+            self.inputs = rotor.inputs().to_array();
+            let c = &trim.controls;
+            self.trim = [c.theta_75, c.theta_1c, c.theta_1s, c.theta_tail, c.alpha_s, c.phi_s];
+        }
+        let x = rotor.state().to_vec();
+        rotor.set_state(self.start_time, &x).map_err(sim_error("initial state"))?;
+        self.rotor = Some(rotor);
+        self.built_with = Some(self.parameters.clone());
+        self.outputs = None;
+        Ok(())
+    }
+
+    fn apply_inputs(&mut self) -> Result<(), Problem> {
+        let inputs = RotorInputs::from_array(self.inputs);
+        if let Some(rotor) = self.rotor.as_mut() {
+            rotor.set_inputs(&inputs).map_err(sim_error("inputs"))?;
+        }
+        self.outputs = None;
+        Ok(())
+    }
+
+    fn rotor(&self) -> Result<&Rotor, Problem> {
+        self.rotor.as_ref().ok_or_else(|| Problem::error("the rotor exists from initialization on"))
+    }
+
+    fn outputs(&mut self) -> Result<&RotorOutputs, Problem> {
+        if !self.phase.after_initialization() {
+            self.expect("reading an output", &[Phase::Initialization])?;
+            self.prepare()?;
+        }
+        if self.outputs.is_none() {
+            self.outputs = Some(self.rotor()?.outputs());
+        }
+        Ok(self.outputs.as_ref().expect("just computed"))
+    }
+
+    /// FMI `doStep`: marches from `current` (s), which must be the instance's time, by `h`.
+    pub fn do_step(&mut self, current: f64, h: f64) -> Result<(), Problem> {
+        self.expect("doStep", &[Phase::StepComplete])?;
+        let t = self.time();
+        if !(current.is_finite() && (current - t).abs() <= 1e-9 * t.abs().max(1.0)) {
+            return Err(Problem::error(format!("doStep: currentCommunicationPoint = {current} s, but the instance is at t = {t} s")));
+        }
+        if !(h.is_finite() && h >= 0.0) {
+            return Err(Problem::error(format!("doStep: communicationStepSize = {h} s: must be finite and not negative")));
+        }
+        self.outputs = None;
+        let result = self.rotor.as_mut().expect("built at initialization").advance(h);
+        if let Err(e) = result {
+            self.phase = Phase::Failed;
+            return Err(Problem::error(format!("doStep from t = {current} s by {h} s: {e}")));
+        }
+        Ok(())
+    }
+
+    /// Model Exchange: enters event mode.
+    pub fn enter_event_mode(&mut self) -> Result<(), Problem> {
+        self.expect("enterEventMode", &[Phase::Event, Phase::ContinuousTime])?;
+        self.phase = Phase::Event;
+        Ok(())
+    }
+
+    /// Model Exchange: leaves event mode (the model has no discrete states or events).
+    pub fn enter_continuous_time_mode(&mut self) -> Result<(), Problem> {
+        self.expect("enterContinuousTimeMode", &[Phase::Event])?;
+        self.phase = Phase::ContinuousTime;
+        Ok(())
+    }
+
+    /// Model Exchange: checks that a discrete-state update is called in event mode (there are
+    /// none to update).
+    pub fn new_discrete_states(&self) -> Result<(), Problem> {
+        self.expect("newDiscreteStates", &[Phase::Event])
+    }
+
+    fn expect_model_exchange(&self, call: &str) -> Result<(), Problem> {
+        if self.interface != Interface::ModelExchange {
+            return Err(Problem::error(format!("{call}: a Model Exchange call on a Co-Simulation instance")));
+        }
+        self.expect(call, &[Phase::Event, Phase::ContinuousTime, Phase::Initialization])
+    }
+
+    /// Model Exchange: sets the time (s).
+    pub fn set_time(&mut self, time: f64) -> Result<(), Problem> {
+        self.expect_model_exchange("setTime")?;
+        self.prepare()?;
+        let rotor = self.rotor.as_mut().expect("just prepared");
+        let x = rotor.state().to_vec();
+        rotor.set_state(time, &x).map_err(sim_error("setTime"))?;
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// Number of blades and of modes of the built rotor (for the ME slot layout).
+    fn layout(&self) -> Result<(usize, usize), Problem> {
+        let n = self.parameters.n_modes as usize;
+        let rotor = self.rotor()?;
+        Ok(((rotor.state_len() - 4) / (2 * n), n))
+    }
+
+    /// The rotor state index of each Model Exchange slot (`None`: an unused slot).
+    fn slot_indices(&self) -> Result<Vec<Option<usize>>, Problem> {
+        let (blades, n) = self.layout()?;
+        let per_blade = 2 * MAX_MODES;
+        Ok((0..STATE_SLOTS)
+            .map(|slot| {
+                if slot < per_blade * MAX_BLADES {
+                    let (blade, k) = (slot / per_blade, slot % per_blade);
+                    let (rate, mode) = (k / MAX_MODES, k % MAX_MODES);
+                    (blade < blades && mode < n).then_some(2 * n * blade + rate * n + mode)
+                } else {
+                    Some(2 * n * blades + slot - per_blade * MAX_BLADES)
+                }
+            })
+            .collect())
+    }
+
+    /// Model Exchange: the state slots into `out` (length [`STATE_SLOTS`]).
+    pub fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), Problem> {
+        self.expect_model_exchange("getContinuousStates")?;
+        self.prepare()?;
+        let x = self.rotor()?.state();
+        for (o, i) in out.iter_mut().zip(self.slot_indices()?) {
+            *o = i.map_or(0.0, |i| x[i]);
+        }
+        Ok(())
+    }
+
+    /// Model Exchange: sets the state from the slots (unused slots are ignored).
+    pub fn set_continuous_states(&mut self, slots: &[f64]) -> Result<(), Problem> {
+        self.expect_model_exchange("setContinuousStates")?;
+        self.prepare()?;
+        let rotor = self.rotor.as_ref().expect("just prepared");
+        let mut x = rotor.state().to_vec();
+        for (value, i) in slots.iter().zip(self.slot_indices()?) {
+            if let Some(i) = i {
+                x[i] = *value;
+            }
+        }
+        let t = rotor.time();
+        self.rotor.as_mut().expect("just prepared").set_state(t, &x).map_err(sim_error("setContinuousStates"))?;
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// Model Exchange: the state derivatives into `out` (zero for unused slots).
+    pub fn derivatives(&mut self, out: &mut [f64]) -> Result<(), Problem> {
+        self.expect_model_exchange("getDerivatives")?;
+        self.prepare()?;
+        let rotor = self.rotor()?;
+        let mut dx = vec![0.0; rotor.state_len()];
+        rotor.derivatives(&mut dx);
+        if let Some(i) = dx.iter().position(|d| !d.is_finite()) {
+            let names = rotor.state_names();
+            return Err(Problem::error(format!("at t = {} s the derivative of `{}` is {}: the model left its domain", rotor.time(), names[i], dx[i])));
+        }
+        for (o, i) in out.iter_mut().zip(self.slot_indices()?) {
+            *o = i.map_or(0.0, |i| dx[i]);
+        }
+        Ok(())
+    }
+
+    /// Value of the real variable `vr`.
+    pub fn real(&mut self, vr: u32) -> Result<f64, Problem> {
+        if let Some(v) = self.parameters.real(vr) {
+            return Ok(v);
+        }
+        let first_output = vr::FIRST_OUTPUT;
+        match vr {
+            _ if (vr::FIRST_INPUT..vr::FIRST_INPUT + 8).contains(&vr) => Ok(self.inputs[(vr - vr::FIRST_INPUT) as usize]),
+            _ if (first_output..first_output + OUTPUTS.len() as u32).contains(&vr) => {
+                let what = OUTPUTS[(vr - first_output) as usize].2;
+                Ok(output(self.outputs()?, what))
+            }
+            _ if (vr::FIRST_TRIM..vr::FIRST_TRIM + TRIM_RESULTS.len() as u32).contains(&vr) => {
+                if !self.phase.after_initialization() {
+                    self.prepare()?;
+                }
+                Ok(self.trim[(vr - vr::FIRST_TRIM) as usize])
+            }
+            _ if (STATE_VR..STATE_VR + STATE_SLOTS as u32).contains(&vr) => {
+                let mut x = vec![0.0; STATE_SLOTS];
+                self.continuous_states(&mut x)?;
+                Ok(x[(vr - STATE_VR) as usize])
+            }
+            _ if (DERIVATIVE_VR..DERIVATIVE_VR + STATE_SLOTS as u32).contains(&vr) => {
+                let mut dx = vec![0.0; STATE_SLOTS];
+                self.derivatives(&mut dx)?;
+                Ok(dx[(vr - DERIVATIVE_VR) as usize])
+            }
+            _ => Err(unknown("real", vr)),
+        }
+    }
+
+    /// Sets the real variable `vr`: a parameter before initialization ends, an input at any
+    /// time before termination. Non-finite and out-of-range values are refused.
+    pub fn set_real(&mut self, vr: u32, value: f64) -> Result<(), Problem> {
+        if self.parameters.real(vr).is_some() {
+            self.expect_parameter_phase(vr)?;
+            return self.parameters.set_real(vr, value);
+        }
+        if !(vr::FIRST_INPUT..vr::FIRST_INPUT + 8).contains(&vr) {
+            return Err(unknown("settable real", vr));
+        }
+        self.expect("setting an input", &[Phase::Instantiated, Phase::Initialization, Phase::StepComplete, Phase::Event, Phase::ContinuousTime])?;
+        let index = (vr - vr::FIRST_INPUT) as usize;
+        check_real(&INPUTS[index], value)?;
+        let previous = self.inputs[index];
+        self.inputs[index] = value;
+        if let Err(e) = self.apply_inputs() {
+            self.inputs[index] = previous;
+            self.apply_inputs()?;
+            return Err(e);
+        }
+        Ok(())
+    }
+
+    fn expect_parameter_phase(&self, vr: u32) -> Result<(), Problem> {
+        let name = crate::variables::PARAMETERS.iter().find(|v| v.vr == vr).map_or("?", |v| v.name);
+        self.expect(&format!("setting parameter `{name}`"), &[Phase::Instantiated, Phase::Initialization])
+    }
+
+    /// Value of the integer or enumeration variable `vr`.
+    pub fn integer(&self, vr: u32) -> Result<i32, Problem> {
+        self.parameters.integer(vr).ok_or_else(|| unknown("integer", vr))
+    }
+
+    /// Sets the integer or enumeration parameter `vr`.
+    pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), Problem> {
+        if self.parameters.integer(vr).is_none() {
+            return Err(unknown("integer", vr));
+        }
+        self.expect_parameter_phase(vr)?;
+        self.parameters.set_integer(vr, value)
+    }
+
+    /// Value of the string variable `vr`.
+    pub fn string(&self, vr: u32) -> Result<&str, Problem> {
+        self.parameters.string(vr).ok_or_else(|| unknown("string", vr))
+    }
+
+    /// Sets the string parameter `vr`.
+    pub fn set_string(&mut self, vr: u32, value: &str) -> Result<(), Problem> {
+        if self.parameters.string(vr).is_none() {
+            return Err(unknown("string", vr));
+        }
+        self.expect_parameter_phase(vr)?;
+        self.parameters.set_string(vr, value, self.resources.as_deref())
+    }
+
+    /// Restores a state taken with `clone` (FMI `setFMUstate`), keeping this instance's
+    /// interface and resources.
+    pub fn restore(&mut self, saved: &Instance) -> Result<(), Problem> {
+        if saved.interface != self.interface {
+            return Err(Problem::error(format!("setFMUstate: a {:?} state given to a {:?} instance", saved.interface, self.interface)));
+        }
+        let resources = self.resources.take();
+        *self = saved.clone();
+        self.resources = resources;
+        Ok(())
+    }
+
+    /// The FMU state as bytes (FMI `serializeFMUstate`): phase, parameters, inputs, start
+    /// time, trim results, rotor time and state, all bit for bit.
+    pub fn serialize(&self) -> Vec<u8> {
+        let mut w = crate::snapshot::Writer::default();
+        w.bytes(crate::snapshot::MAGIC);
+        w.u8(self.phase.code());
+        let p = &self.parameters;
+        w.string(&p.case);
+        w.string(&p.log_file);
+        for i in [p.mode, p.aero, p.inflow, p.n_modes] {
+            w.i32(i);
+        }
+        for v in [p.azimuth_step, p.rho, p.omega, p.log_interval, self.start_time] {
+            w.f64(v);
+        }
+        w.f64s(&self.inputs);
+        w.f64s(&self.trim);
+        match &self.rotor {
+            Some(rotor) => {
+                w.u8(1);
+                w.f64(rotor.time());
+                w.f64s(rotor.state());
+            }
+            None => w.u8(0),
+        }
+        w.finish()
+    }
+
+    /// Restores a state from [`Self::serialize`]'s bytes. The rotor is rebuilt only when the
+    /// saved parameters differ from the ones this instance's rotor was built with.
+    pub fn deserialize(&mut self, bytes: &[u8]) -> Result<(), Problem> {
+        let bad = |what: &str| Problem::error(format!("deSerializeFMUstate: {what}"));
+        let mut r = crate::snapshot::Reader::new(bytes);
+        if r.bytes(crate::snapshot::MAGIC.len()) != Some(crate::snapshot::MAGIC) {
+            return Err(bad("not a flexrotor FMU state"));
+        }
+        let phase = r.u8().and_then(Phase::from_code).ok_or_else(|| bad("bad phase"))?;
+        let mut p = Parameters::default();
+        p.case = r.string().ok_or_else(|| bad("truncated"))?;
+        p.log_file = r.string().ok_or_else(|| bad("truncated"))?;
+        let ints: Vec<i32> = (0..4).map(|_| r.i32()).collect::<Option<_>>().ok_or_else(|| bad("truncated"))?;
+        let reals: Vec<f64> = (0..5).map(|_| r.f64()).collect::<Option<_>>().ok_or_else(|| bad("truncated"))?;
+        (p.mode, p.aero, p.inflow, p.n_modes) = (ints[0], ints[1], ints[2], ints[3]);
+        (p.azimuth_step, p.rho, p.omega, p.log_interval) = (reals[0], reals[1], reals[2], reals[3]);
+        let inputs: [f64; 8] = r.f64s().and_then(|v| v.try_into().ok()).ok_or_else(|| bad("inputs"))?;
+        let trim: [f64; TRIM_RESULTS.len()] = r.f64s().and_then(|v| v.try_into().ok()).ok_or_else(|| bad("trim results"))?;
+        let rotor_state = match r.u8().ok_or_else(|| bad("truncated"))? {
+            1 => Some((r.f64().ok_or_else(|| bad("truncated"))?, r.f64s().ok_or_else(|| bad("rotor state"))?)),
+            _ => None,
+        };
+        if !r.at_end() {
+            return Err(bad("trailing bytes"));
+        }
+        let mut restored = Self::new(self.interface, self.resources.clone());
+        restored.parameters = p;
+        restored.inputs = inputs;
+        restored.start_time = reals[4];
+        if let Some((time, x)) = rotor_state {
+            let reusable = self.built_with.as_ref() == Some(&restored.parameters);
+            let mut rotor = match self.rotor.take() {
+                Some(rotor) if reusable => rotor,
+                _ => {
+                    let case = restored.parameters.case(restored.resources.as_deref())?;
+                    Rotor::new(&case, &restored.parameters.sim_options()).map_err(sim_error("deSerializeFMUstate"))?
+                }
+            };
+            rotor.set_state(time, &x).map_err(sim_error("deSerializeFMUstate"))?;
+            restored.rotor = Some(rotor);
+            restored.built_with = Some(restored.parameters.clone());
+            restored.apply_inputs()?;
+        }
+        restored.trim = trim;
+        restored.phase = phase;
+        *self = restored;
+        Ok(())
+    }
+}
+
+/// One output's value.
+fn output(o: &RotorOutputs, what: Output) -> f64 {
+    match what {
+        Output::Force(i) => o.hub.force[i],
+        Output::Moment(i) => o.hub.moment[i],
+        Output::Ct => o.ct,
+        Output::Power => o.power,
+        Output::Torque => o.torque,
+        Output::Inflow(i) => o.inflow[i],
+        Output::TipFlap => o.tip[0].flap,
+        Output::TipLag => o.tip[0].lag,
+        Output::TipTwist => o.tip[0].twist,
+        Output::Azimuth => o.azimuth,
+    }
+}
+
+fn unknown(kind: &str, vr: u32) -> Problem {
+    Problem::error(format!("value reference {vr} is not a {kind} variable of this FMU"))
+}
