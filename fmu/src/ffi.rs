@@ -1,11 +1,209 @@
-//! What the fmi2 and fmi3 adapters share at the C boundary: panics caught and turned into
-//! errors, C strings and arrays read safely, the resource location URI decoded.
+//! What the fmi2 and fmi3 adapters share at the C boundary: the component behind the
+//! instance pointer, panics caught and turned into errors that are logged, C strings and
+//! arrays read safely, FMU states boxed, the resource location URI decoded.
 
-use std::ffi::{CStr, c_char};
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
 
-use crate::problem::Problem;
+use crate::instance::Instance;
+use crate::problem::{Problem, Severity};
+
+/// The importer's side of one FMI version: its status codes and its logger.
+pub trait Boundary {
+    /// The version's status type.
+    type Status: Copy;
+    /// The OK status.
+    const OK: Self::Status;
+    /// The status of a problem of this severity.
+    fn status(severity: Severity) -> Self::Status;
+    /// Sends `message` about `call` to the importer's logger, if it gave one.
+    fn log(&self, severity: Severity, call: &str, message: &str);
+}
+
+/// What the FMI instance pointer points to: the instance, the importer's logger and the
+/// strings last returned by a string getter (alive until the next call).
+pub struct Component<B> {
+    /// The instance.
+    pub instance: Instance,
+    /// The importer's logger and environment.
+    pub boundary: B,
+    /// Strings handed out by the last string getter.
+    pub strings: Vec<CString>,
+}
+
+impl<B> Component<B> {
+    /// A component around a new instance.
+    pub fn new(instance: Instance, boundary: B) -> Self {
+        Self { instance, boundary, strings: Vec::new() }
+    }
+}
+
+/// A message as a C string (NUL bytes replaced).
+pub fn c_message(call: &str, message: &str) -> CString {
+    CString::new(format!("{call}: {message}").replace('\0', " ")).unwrap_or_default()
+}
+
+/// Runs `f` on the component behind `c` with panics caught; a problem is logged and its
+/// status returned. A caught panic leaves the instance failed.
+///
+/// # Safety
+/// `c` is null or a pointer made by [`into_raw`] with the same `B` and not yet freed.
+pub unsafe fn call<B: Boundary>(c: *mut c_void, name: &str, f: impl FnOnce(&mut Component<B>) -> Result<(), Problem>) -> B::Status {
+    if c.is_null() {
+        return B::status(Severity::Error);
+    }
+    let component = c as *mut Component<B>;
+    // SAFETY: per the caller's contract; the borrow ends with the closure.
+    let result = guarded(|| f(unsafe { &mut *component }));
+    match result {
+        Ok(()) => B::OK,
+        Err(problem) => {
+            // SAFETY: as above, no other borrow is alive.
+            let component = unsafe { &mut *component };
+            if problem.message.starts_with(PANIC) {
+                component.instance.mark_failed();
+            }
+            component.boundary.log(problem.severity, name, &problem.message);
+            B::status(problem.severity)
+        }
+    }
+}
+
+/// A component on the heap, as the FMI instance pointer.
+pub fn into_raw<B>(component: Component<B>) -> *mut c_void {
+    Box::into_raw(Box::new(component)) as *mut c_void
+}
+
+/// Frees a component made by [`into_raw`].
+///
+/// # Safety
+/// `c` is null or made by [`into_raw`] with the same `B`, and freed once.
+pub unsafe fn free<B>(c: *mut c_void) {
+    if !c.is_null() {
+        let _ = guarded(|| {
+            // SAFETY: per the caller's contract.
+            drop(unsafe { Box::from_raw(c as *mut Component<B>) });
+            Ok(())
+        });
+    }
+}
+
+/// Applies `f` to each `(vr, value)` pair, stopping at the first error; a warning is kept
+/// and returned at the end.
+pub fn each<T>(vrs: &[u32], values: &mut [T], mut f: impl FnMut(u32, &mut T) -> Result<(), Problem>) -> Result<(), Problem> {
+    if vrs.len() != values.len() {
+        return Err(Problem::error(format!("{} value references but {} values", vrs.len(), values.len())));
+    }
+    let mut warning = None;
+    for (vr, value) in vrs.iter().zip(values.iter_mut()) {
+        match f(*vr, value) {
+            Ok(()) => {}
+            Err(p) if p.severity == Severity::Warning => warning = Some(p),
+            Err(p) => return Err(p),
+        }
+    }
+    warning.map_or(Ok(()), Err)
+}
+
+/// The string variables `vrs` into `values`, the C strings kept in `component.strings`.
+pub fn strings<B>(component: &mut Component<B>, vrs: &[u32], values: &mut [*const c_char]) -> Result<(), Problem> {
+    component.strings.clear();
+    for vr in vrs {
+        let s = component.instance.string(*vr)?;
+        component.strings.push(CString::new(s).map_err(|_| Problem::error(format!("value reference {vr}: a string with a NUL byte")))?);
+    }
+    for (v, s) in values.iter_mut().zip(&component.strings) {
+        *v = s.as_ptr();
+    }
+    Ok(())
+}
+
+/// Value references given to a type the FMU has no variables of: an error naming the first.
+pub fn no_variables(kind: &str, vrs: &[u32]) -> Result<(), Problem> {
+    match vrs.first() {
+        Some(vr) => Err(Problem::error(format!("value reference {vr}: the FMU has no {kind} variables"))),
+        None => Ok(()),
+    }
+}
+
+/// `getFMUstate`: a copy of the instance into `*slot` (a new box, or the box already there).
+///
+/// # Safety
+/// `slot` is null or points to null or to a state made here.
+pub unsafe fn save_state(instance: &Instance, slot: *mut *mut c_void) -> Result<(), Problem> {
+    // SAFETY: per the caller's contract.
+    let slot = unsafe { slot.as_mut() }.ok_or_else(|| Problem::error("FMUState: null pointer"))?;
+    if slot.is_null() {
+        *slot = Box::into_raw(Box::new(instance.clone())) as *mut c_void;
+    } else {
+        // SAFETY: a state made here.
+        unsafe { *(*slot as *mut Instance) = instance.clone() };
+    }
+    Ok(())
+}
+
+/// The instance behind an FMU state pointer.
+///
+/// # Safety
+/// `state` is null or a state made by [`save_state`] or [`deserialize_state`], not freed.
+pub unsafe fn saved<'a>(state: *mut c_void) -> Result<&'a Instance, Problem> {
+    // SAFETY: per the caller's contract.
+    unsafe { (state as *const Instance).as_ref() }.ok_or_else(|| Problem::error("FMUState: null"))
+}
+
+/// `freeFMUstate`: drops the state in `*slot` and sets it null.
+///
+/// # Safety
+/// As [`saved`] for `*slot`.
+pub unsafe fn free_state(slot: *mut *mut c_void) -> Result<(), Problem> {
+    // SAFETY: per the caller's contract.
+    if let Some(slot) = unsafe { slot.as_mut() }.filter(|s| !s.is_null()) {
+        drop(unsafe { Box::from_raw(*slot as *mut Instance) });
+        *slot = std::ptr::null_mut();
+    }
+    Ok(())
+}
+
+/// `serializeFMUstate`: the state's bytes into `out`, which must have their exact size.
+pub fn serialize_state(state: &Instance, out: &mut [u8]) -> Result<(), Problem> {
+    let bytes = state.serialize();
+    if bytes.len() != out.len() {
+        return Err(Problem::error(format!("size = {}: the state takes {} bytes", out.len(), bytes.len())));
+    }
+    out.copy_from_slice(&bytes);
+    Ok(())
+}
+
+/// `deSerializeFMUstate`: a new state from bytes into `*slot` (replacing a state there).
+///
+/// # Safety
+/// As [`save_state`].
+pub unsafe fn deserialize_state(instance: &Instance, bytes: &[u8], slot: *mut *mut c_void) -> Result<(), Problem> {
+    // SAFETY: per the caller's contract.
+    let slot = unsafe { slot.as_mut() }.ok_or_else(|| Problem::error("FMUState: null pointer"))?;
+    let mut state = instance.clone();
+    state.deserialize(bytes)?;
+    if !slot.is_null() {
+        // SAFETY: a state made here.
+        drop(unsafe { Box::from_raw(*slot as *mut Instance) });
+    }
+    *slot = Box::into_raw(Box::new(state)) as *mut c_void;
+    Ok(())
+}
+
+/// Writes `value` through an output pointer argument named `what`.
+///
+/// # Safety
+/// `p` is null or valid for writes.
+pub unsafe fn put<T>(p: *mut T, value: T, what: &str) -> Result<(), Problem> {
+    // SAFETY: per the caller's contract.
+    *unsafe { p.as_mut() }.ok_or_else(|| Problem::error(format!("{what}: null pointer")))? = value;
+    Ok(())
+}
+
+/// How the message of a caught panic starts.
+const PANIC: &str = "internal error (panic caught at the FMI boundary)";
 
 /// Runs `f`, turning a panic into an error: no panic crosses the C boundary.
 pub fn guarded<T>(f: impl FnOnce() -> Result<T, Problem>) -> Result<T, Problem> {
@@ -17,7 +215,7 @@ pub fn guarded<T>(f: impl FnOnce() -> Result<T, Problem>) -> Result<T, Problem> 
                 .map(|s| s.to_string())
                 .or_else(|| payload.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown panic".into());
-            Err(Problem::error(format!("internal error (panic caught at the FMI boundary): {what}")))
+            Err(Problem::error(format!("{PANIC}: {what}")))
         }
     }
 }

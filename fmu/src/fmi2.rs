@@ -9,74 +9,43 @@ use std::ffi::{CString, c_char};
 
 use fmi_sys::fmi2::*;
 
-use crate::ffi::{array, array_mut, guarded, resource_folder, text};
+use crate::ffi::{self, Boundary, Component, array, array_mut, each, guarded, into_raw, no_variables, put, resource_folder, saved, text};
 use crate::instance::{Instance, Interface};
 use crate::model_description::INSTANTIATION_TOKEN;
 use crate::problem::{Problem, Severity};
 use crate::variables::STATE_SLOTS;
 
-/// What `fmi2Component` points to.
-struct Component {
-    instance: Instance,
-    name: CString,
-    logger: fmi2CallbackLogger,
+/// The importer's FMI 2 logger.
+struct Logger {
+    callback: fmi2CallbackLogger,
     environment: fmi2ComponentEnvironment,
-    /// The strings last returned by `fmi2GetString`, alive until the next call.
-    strings: Vec<CString>,
+    name: CString,
 }
 
-impl Component {
-    fn log(&self, status: fmi2Status, call: &str, message: &str) {
-        let Some(logger) = self.logger else { return };
-        let text = CString::new(format!("{call}: {message}").replace('\0', " ")).unwrap_or_default();
-        let category = if status == fmi2Status_fmi2Warning { c"logStatusWarning" } else { c"logStatusError" };
-        // SAFETY: the importer's logger, called with NUL-terminated strings and a "%s" format.
-        unsafe { logger(self.environment, self.name.as_ptr(), status, category.as_ptr(), c"%s".as_ptr(), text.as_ptr()) };
-    }
-}
+impl Boundary for Logger {
+    type Status = fmi2Status;
+    const OK: fmi2Status = fmi2Status_fmi2OK;
 
-fn status(severity: Severity) -> fmi2Status {
-    match severity {
-        Severity::Warning => fmi2Status_fmi2Warning,
-        Severity::Error => fmi2Status_fmi2Error,
-    }
-}
-
-/// Runs `f` on the component behind `c`, logging a problem and returning its status.
-unsafe fn call(c: fmi2Component, name: &str, f: impl FnOnce(&mut Component) -> Result<(), Problem>) -> fmi2Status {
-    if c.is_null() {
-        return fmi2Status_fmi2Error;
-    }
-    let component = c as *mut Component;
-    // SAFETY: `c` came from fmi2Instantiate and is not freed (the importer's contract).
-    let result = guarded(|| f(unsafe { &mut *component }));
-    match result {
-        Ok(()) => fmi2Status_fmi2OK,
-        Err(problem) => {
-            // SAFETY: as above; the closure's borrow has ended.
-            let component = unsafe { &mut *component };
-            if problem.message.starts_with("internal error") {
-                component.instance.mark_failed();
-            }
-            let s = status(problem.severity);
-            component.log(s, name, &problem.message);
-            s
+    fn status(severity: Severity) -> fmi2Status {
+        match severity {
+            Severity::Warning => fmi2Status_fmi2Warning,
+            Severity::Error => fmi2Status_fmi2Error,
         }
     }
+
+    fn log(&self, severity: Severity, call: &str, message: &str) {
+        let Some(logger) = self.callback else { return };
+        let text = ffi::c_message(call, message);
+        let category = if severity == Severity::Warning { c"logStatusWarning" } else { c"logStatusError" };
+        // SAFETY: the importer's logger, with NUL-terminated strings and a "%s" format.
+        unsafe { logger(self.environment, self.name.as_ptr(), Self::status(severity), category.as_ptr(), c"%s".as_ptr(), text.as_ptr()) };
+    }
 }
 
-/// Applies `f` to each `(vr, value)` pair, stopping at the first error; the worst warning
-/// is kept.
-fn each<T>(vrs: &[u32], values: &mut [T], mut f: impl FnMut(u32, &mut T) -> Result<(), Problem>) -> Result<(), Problem> {
-    let mut warning = None;
-    for (vr, value) in vrs.iter().zip(values.iter_mut()) {
-        match f(*vr, value) {
-            Ok(()) => {}
-            Err(p) if p.severity == Severity::Warning => warning = Some(p),
-            Err(p) => return Err(p),
-        }
-    }
-    warning.map_or(Ok(()), Err)
+/// Runs `f` on the component behind `c` (see [`ffi::call`]).
+unsafe fn call(c: fmi2Component, name: &str, f: impl FnOnce(&mut Component<Logger>) -> Result<(), Problem>) -> fmi2Status {
+    // SAFETY: `c` came from fmi2Instantiate (the importer's contract).
+    unsafe { ffi::call::<Logger>(c, name, f) }
 }
 
 #[unsafe(no_mangle)]
@@ -107,11 +76,15 @@ pub unsafe extern "C" fn fmi2Instantiate(
 ) -> fmi2Component {
     // SAFETY: the importer passes valid callbacks or null.
     let callbacks = unsafe { functions.as_ref() };
-    let logger = callbacks.and_then(|f| f.logger);
-    let environment = callbacks.map_or(std::ptr::null_mut(), |f| f.componentEnvironment);
+    let mut logger = Logger {
+        callback: callbacks.and_then(|f| f.logger),
+        environment: callbacks.map_or(std::ptr::null_mut(), |f| f.componentEnvironment),
+        name: CString::from(c"flexrotor"),
+    };
     let made = guarded(|| {
         // SAFETY: NUL-terminated strings or null, per the standard.
         let name = unsafe { text(instanceName, "instanceName") }?;
+        logger.name = CString::new(name).expect("from a C string");
         let guid = unsafe { text(fmuGUID, "fmuGUID") }?;
         if guid != INSTANTIATION_TOKEN {
             return Err(Problem::error(format!("fmuGUID = {guid}: this binary is {INSTANTIATION_TOKEN}")));
@@ -121,21 +94,13 @@ pub unsafe extern "C" fn fmi2Instantiate(
             fmi2Type_fmi2CoSimulation => Interface::CoSimulation,
             other => return Err(Problem::error(format!("fmuType = {other}: neither Model Exchange (0) nor Co-Simulation (1)"))),
         };
-        let resources = if fmuResourceLocation.is_null() { None } else { resource_folder(unsafe { text(fmuResourceLocation, "fmuResourceLocation") }?) };
-        let name = CString::new(name).expect("from a C string");
-        Ok(Component { instance: Instance::new(interface, resources), name, logger, environment, strings: Vec::new() })
+        let location = if fmuResourceLocation.is_null() { "" } else { unsafe { text(fmuResourceLocation, "fmuResourceLocation") }? };
+        Ok(Instance::new(interface, resource_folder(location)))
     });
     match made {
-        Ok(component) => Box::into_raw(Box::new(component)) as fmi2Component,
+        Ok(instance) => into_raw(Component::new(instance, logger)),
         Err(problem) => {
-            let failed = Component {
-                instance: Instance::new(Interface::CoSimulation, None),
-                name: CString::new("flexrotor").expect("no NUL"),
-                logger,
-                environment,
-                strings: Vec::new(),
-            };
-            failed.log(fmi2Status_fmi2Error, "fmi2Instantiate", &problem.message);
+            logger.log(Severity::Error, "fmi2Instantiate", &problem.message);
             std::ptr::null_mut()
         }
     }
@@ -143,13 +108,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if !c.is_null() {
-        // SAFETY: made by Box::into_raw in fmi2Instantiate, freed once.
-        let _ = guarded(|| {
-            drop(unsafe { Box::from_raw(c as *mut Component) });
-            Ok(())
-        });
-    }
+    // SAFETY: made by fmi2Instantiate, freed once (the importer's contract).
+    unsafe { ffi::free::<Logger>(c) }
 }
 
 #[unsafe(no_mangle)]
@@ -211,7 +171,7 @@ pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueRe
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *mut fmi2Boolean) -> fmi2Status {
-    unsafe { call(c, "fmi2GetBoolean", |_| no_variables("Boolean", vr, nvr)) }
+    unsafe { call(c, "fmi2GetBoolean", |_| no_variables("Boolean", array(vr, nvr, "vr")?)) }
 }
 
 #[unsafe(no_mangle)]
@@ -219,15 +179,7 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
     unsafe {
         call(c, "fmi2GetString", |m| {
             let (vrs, values) = (array(vr, nvr, "vr")?, array_mut(value, nvr, "value")?);
-            m.strings.clear();
-            for vr in vrs {
-                let s = m.instance.string(*vr)?;
-                m.strings.push(CString::new(s).map_err(|_| Problem::error("a string with a NUL byte"))?);
-            }
-            for (v, s) in values.iter_mut().zip(&m.strings) {
-                *v = s.as_ptr();
-            }
-            Ok(())
+            ffi::strings(m, vrs, values)
         })
     }
 }
@@ -254,7 +206,7 @@ pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueRe
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *const fmi2Boolean) -> fmi2Status {
-    unsafe { call(c, "fmi2SetBoolean", |_| no_variables("Boolean", vr, nvr)) }
+    unsafe { call(c, "fmi2SetBoolean", |_| no_variables("Boolean", array(vr, nvr, "vr")?)) }
 }
 
 #[unsafe(no_mangle)]
@@ -267,74 +219,31 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
     }
 }
 
-/// Value references given to a type the FMU has no variables of.
-unsafe fn no_variables(kind: &str, vr: *const fmi2ValueReference, nvr: usize) -> Result<(), Problem> {
-    match unsafe { array(vr, nvr, "vr") }?.first() {
-        Some(vr) => Err(Problem::error(format!("value reference {vr}: the FMU has no {kind} variables"))),
-        None => Ok(()),
-    }
-}
-
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        call(c, "fmi2GetFMUstate", |m| {
-            let slot = FMUstate.as_mut().ok_or_else(|| Problem::error("FMUstate: null pointer"))?;
-            if slot.is_null() {
-                *slot = Box::into_raw(Box::new(m.instance.clone())) as fmi2FMUstate;
-            } else {
-                *(*slot as *mut Instance) = m.instance.clone();
-            }
-            Ok(())
-        })
-    }
+    unsafe { call(c, "fmi2GetFMUstate", |m| ffi::save_state(&m.instance, FMUstate)) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        call(c, "fmi2SetFMUstate", |m| {
-            let saved = (FMUstate as *const Instance).as_ref().ok_or_else(|| Problem::error("FMUstate: null"))?;
-            m.instance.restore(saved)
-        })
-    }
+    unsafe { call(c, "fmi2SetFMUstate", |m| m.instance.restore(saved(FMUstate)?)) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        call(c, "fmi2FreeFMUstate", |_| {
-            if let Some(slot) = FMUstate.as_mut().filter(|s| !s.is_null()) {
-                drop(Box::from_raw(*slot as *mut Instance));
-                *slot = std::ptr::null_mut();
-            }
-            Ok(())
-        })
-    }
+    unsafe { call(c, "fmi2FreeFMUstate", |_| ffi::free_state(FMUstate)) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
-    unsafe {
-        call(c, "fmi2SerializedFMUstateSize", |_| {
-            let saved = (FMUstate as *const Instance).as_ref().ok_or_else(|| Problem::error("FMUstate: null"))?;
-            *size.as_mut().ok_or_else(|| Problem::error("size: null"))? = saved.serialize().len();
-            Ok(())
-        })
-    }
+    unsafe { call(c, "fmi2SerializedFMUstateSize", |_| put(size, saved(FMUstate)?.serialize().len(), "size")) }
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
     unsafe {
         call(c, "fmi2SerializeFMUstate", |_| {
-            let saved = (FMUstate as *const Instance).as_ref().ok_or_else(|| Problem::error("FMUstate: null"))?;
-            let bytes = saved.serialize();
-            if bytes.len() != size {
-                return Err(Problem::error(format!("size = {size}: the state takes {} bytes", bytes.len())));
-            }
-            array_mut(serializedState as *mut u8, size, "serializedState")?.copy_from_slice(&bytes);
-            Ok(())
+            ffi::serialize_state(saved(FMUstate)?, array_mut(serializedState as *mut u8, size, "serializedState")?)
         })
     }
 }
@@ -343,15 +252,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     unsafe {
         call(c, "fmi2DeSerializeFMUstate", |m| {
-            let bytes = array(serializedState as *const u8, size, "serializedState")?;
-            let slot = FMUstate.as_mut().ok_or_else(|| Problem::error("FMUstate: null pointer"))?;
-            let mut state = m.instance.clone();
-            state.deserialize(bytes)?;
-            if !slot.is_null() {
-                drop(Box::from_raw(*slot as *mut Instance));
-            }
-            *slot = Box::into_raw(Box::new(state)) as fmi2FMUstate;
-            Ok(())
+            ffi::deserialize_state(&m.instance, array(serializedState as *const u8, size, "serializedState")?, FMUstate)
         })
     }
 }
@@ -379,8 +280,7 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2
     unsafe {
         call(c, "fmi2NewDiscreteStates", |m| {
             m.instance.new_discrete_states()?;
-            *info.as_mut().ok_or_else(|| Problem::error("fmi2eventInfo: null"))? = fmi2EventInfo::default();
-            Ok(())
+            put(info, fmi2EventInfo::default(), "fmi2eventInfo")
         })
     }
 }
@@ -399,10 +299,8 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
 ) -> fmi2Status {
     unsafe {
         call(c, "fmi2CompletedIntegratorStep", |_| {
-            for flag in [enterEventMode, terminateSimulation] {
-                *flag.as_mut().ok_or_else(|| Problem::error("a null flag pointer"))? = fmi2False as fmi2Boolean;
-            }
-            Ok(())
+            put(enterEventMode, fmi2False as fmi2Boolean, "enterEventMode")?;
+            put(terminateSimulation, fmi2False as fmi2Boolean, "terminateSimulation")
         })
     }
 }
@@ -515,8 +413,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
             if s != fmi2StatusKind_fmi2LastSuccessfulTime {
                 return no_status();
             }
-            *value.as_mut().ok_or_else(|| Problem::error("value: null"))? = m.instance.time();
-            Ok(())
+            put(value, m.instance.time(), "value")
         })
     }
 }
@@ -533,8 +430,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
             if s != fmi2StatusKind_fmi2Terminated {
                 return no_status();
             }
-            *value.as_mut().ok_or_else(|| Problem::error("value: null"))? = fmi2False as fmi2Boolean;
-            Ok(())
+            put(value, fmi2False as fmi2Boolean, "value")
         })
     }
 }
