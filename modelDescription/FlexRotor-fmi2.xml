@@ -35,39 +35,19 @@
       <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Mode" description="What the FMU does at initialization">
-      <Enumeration>
-        <Item name="march" value="1" description="march in time from the blades at rest"/>
-        <Item name="trim" value="2" description="coupled propulsive trim for the initial airspeed, then march from the trimmed periodic state"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Aerodynamics" description="Section aerodynamics">
-      <Enumeration>
-        <Item name="quasi-steady" value="1" description="quasi-steady strip theory"/>
-        <Item name="leishman-beddoes" value="2" description="Leishman-Beddoes indicial aerodynamics"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Inflow" description="Rotor inflow model">
-      <Enumeration>
-        <Item name="drees" value="1" description="Drees linear inflow, momentum mean"/>
-        <Item name="pitt-peters" value="2" description="three-state Pitt-Peters dynamic inflow"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.005" tolerance="0.000001"/>
   <ModelVariables>
     <ScalarVariable name="case" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Case: a built-in name (baseline, symmetric_a, symmetric_b, symmetric_c, antisymmetric, baseline_twisted) or a case file path">
       <String start="baseline"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="march: from rest; trim: coupled trim first, then march from it">
-      <Enumeration declaredType="Mode" start="1"/>
+    <ScalarVariable name="mode" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="1 = march: from the blades at rest; 2 = trim: coupled propulsive trim, then march from it">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="aero" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Section aerodynamics">
-      <Enumeration declaredType="Aerodynamics" start="1"/>
+    <ScalarVariable name="aero" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Section aerodynamics: 1 = quasi-steady, 2 = Leishman-Beddoes">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Inflow model">
-      <Enumeration declaredType="Inflow" start="2"/>
+    <ScalarVariable name="inflow" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Inflow: 1 = Drees (momentum mean), 2 = Pitt-Peters dynamic inflow">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="n_modes" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Coupled blade modes kept (the paper: 8)">
       <Integer min="1" max="10" start="8"/>

@@ -35,66 +35,63 @@
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
-    <EnumerationType name="Mode" description="What the FMU does at initialization">
-      <Item name="march" value="1" description="march in time from the blades at rest"/>
-      <Item name="trim" value="2" description="coupled propulsive trim for the initial airspeed, then march from the trimmed periodic state"/>
-    </EnumerationType>
-    <EnumerationType name="Aerodynamics" description="Section aerodynamics">
-      <Item name="quasi-steady" value="1" description="quasi-steady strip theory"/>
-      <Item name="leishman-beddoes" value="2" description="Leishman-Beddoes indicial aerodynamics"/>
-    </EnumerationType>
-    <EnumerationType name="Inflow" description="Rotor inflow model">
-      <Item name="drees" value="1" description="Drees linear inflow, momentum mean"/>
-      <Item name="pitt-peters" value="2" description="three-state Pitt-Peters dynamic inflow"/>
-    </EnumerationType>
+    <Float64Type name="Angle" quantity="Angle" unit="rad" displayUnit="deg"/>
+    <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
+    <Float64Type name="Length" quantity="Length" unit="m"/>
+    <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
+    <Float64Type name="Time" quantity="Time" unit="s"/>
+    <Float64Type name="Density" quantity="Density" unit="kg/m3"/>
+    <Float64Type name="Force" quantity="Force" unit="N"/>
+    <Float64Type name="Torque" quantity="Torque" unit="N.m"/>
+    <Float64Type name="Power" quantity="Power" unit="W"/>
   </TypeDefinitions>
   <DefaultExperiment startTime="0" stopTime="1" stepSize="0.005" tolerance="0.000001"/>
   <ModelVariables>
-    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" unit="s" description="Simulation time"/>
+    <Float64 name="time" valueReference="0" causality="independent" variability="continuous" declaredType="Time" description="Simulation time"/>
     <String name="case" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="Case: a built-in name (baseline, symmetric_a, symmetric_b, symmetric_c, antisymmetric, baseline_twisted) or a case file path">
       <Start value="baseline"/>
     </String>
-    <Enumeration name="mode" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="march: from rest; trim: coupled trim first, then march from it" declaredType="Mode" start="1"/>
-    <Enumeration name="aero" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Section aerodynamics" declaredType="Aerodynamics" start="1"/>
-    <Enumeration name="inflow" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Inflow model" declaredType="Inflow" start="2"/>
+    <Int32 name="mode" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="1 = march: from the blades at rest; 2 = trim: coupled propulsive trim, then march from it" min="1" max="2" start="1"/>
+    <Int32 name="aero" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Section aerodynamics: 1 = quasi-steady, 2 = Leishman-Beddoes" min="1" max="2" start="1"/>
+    <Int32 name="inflow" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Inflow: 1 = Drees (momentum mean), 2 = Pitt-Peters dynamic inflow" min="1" max="2" start="2"/>
     <Int32 name="n_modes" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Coupled blade modes kept (the paper: 8)" min="1" max="10" start="8"/>
-    <Float64 name="azimuth_step" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Internal fixed integration step as an azimuth increment" unit="rad" displayUnit="deg" min="0.0001" max="0.2" start="0.04363323129985824"/>
-    <Float64 name="rho" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Air density" unit="kg/m3" min="0.01" max="2" start="1.225"/>
-    <Float64 name="omega" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Rotor speed; 0 takes the case's" unit="rad/s" min="0" max="1000" start="0"/>
+    <Float64 name="azimuth_step" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Internal fixed integration step as an azimuth increment" declaredType="Angle" min="0.0001" max="0.2" start="0.04363323129985824"/>
+    <Float64 name="rho" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Air density" declaredType="Density" min="0.01" max="2" start="1.225"/>
+    <Float64 name="omega" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Rotor speed; 0 takes the case's" declaredType="AngularVelocity" min="0" max="1000" start="0"/>
     <String name="log_file" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="MCAP time-history log path; empty: no log (not yet supported)">
       <Start value=""/>
     </String>
-    <Float64 name="log_interval" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Time between log records; 0: every communication step" unit="s" min="0" max="1000000" start="0"/>
-    <Float64 name="theta0" valueReference="100" causality="input" variability="continuous" description="Collective pitch at 0.75 R" unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0.13962634015954636"/>
-    <Float64 name="theta1c" valueReference="101" causality="input" variability="continuous" description="Lateral cyclic pitch (cos psi coefficient)" unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
-    <Float64 name="theta1s" valueReference="102" causality="input" variability="continuous" description="Longitudinal cyclic pitch (sin psi coefficient)" unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
-    <Float64 name="alpha_s" valueReference="103" causality="input" variability="continuous" description="Longitudinal shaft tilt, + forward" unit="rad" displayUnit="deg" min="-1.5" max="1.5" start="0"/>
-    <Float64 name="phi_s" valueReference="104" causality="input" variability="continuous" description="Lateral shaft tilt, + toward starboard" unit="rad" displayUnit="deg" min="-1.5" max="1.5" start="0"/>
-    <Float64 name="airspeed" valueReference="105" causality="input" variability="continuous" description="Flight speed" unit="m/s" min="0" max="150" start="0"/>
-    <Float64 name="p_hub" valueReference="106" causality="input" variability="continuous" description="Hub roll rate about +x_H (aft)" unit="rad/s" min="-5" max="5" start="0"/>
-    <Float64 name="q_hub" valueReference="107" causality="input" variability="continuous" description="Hub pitch rate about +y_H (starboard)" unit="rad/s" min="-5" max="5" start="0"/>
-    <Float64 name="hub.Fx" valueReference="200" causality="output" variability="continuous" initial="calculated" description="Hub force along x_H (aft), fixed hub frame" unit="N"/>
-    <Float64 name="hub.Fy" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Hub force along y_H (starboard)" unit="N"/>
-    <Float64 name="hub.Fz" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Hub force along z_H (up, thrust)" unit="N"/>
-    <Float64 name="hub.Mx" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Hub moment about x_H (roll)" unit="N.m"/>
-    <Float64 name="hub.My" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Hub moment about y_H (pitch)" unit="N.m"/>
-    <Float64 name="hub.Mz" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Hub moment about z_H (the shaft)" unit="N.m"/>
+    <Float64 name="log_interval" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Time between log records; 0: every communication step" declaredType="Time" min="0" max="1000000" start="0"/>
+    <Float64 name="theta0" valueReference="100" causality="input" variability="continuous" description="Collective pitch at 0.75 R" declaredType="Angle" min="-0.5" max="0.5" start="0.13962634015954636"/>
+    <Float64 name="theta1c" valueReference="101" causality="input" variability="continuous" description="Lateral cyclic pitch (cos psi coefficient)" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
+    <Float64 name="theta1s" valueReference="102" causality="input" variability="continuous" description="Longitudinal cyclic pitch (sin psi coefficient)" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
+    <Float64 name="alpha_s" valueReference="103" causality="input" variability="continuous" description="Longitudinal shaft tilt, + forward" declaredType="Angle" min="-1.5" max="1.5" start="0"/>
+    <Float64 name="phi_s" valueReference="104" causality="input" variability="continuous" description="Lateral shaft tilt, + toward starboard" declaredType="Angle" min="-1.5" max="1.5" start="0"/>
+    <Float64 name="airspeed" valueReference="105" causality="input" variability="continuous" description="Flight speed" declaredType="Velocity" min="0" max="150" start="0"/>
+    <Float64 name="p_hub" valueReference="106" causality="input" variability="continuous" description="Hub roll rate about +x_H (aft)" declaredType="AngularVelocity" min="-5" max="5" start="0"/>
+    <Float64 name="q_hub" valueReference="107" causality="input" variability="continuous" description="Hub pitch rate about +y_H (starboard)" declaredType="AngularVelocity" min="-5" max="5" start="0"/>
+    <Float64 name="hub.Fx" valueReference="200" causality="output" variability="continuous" initial="calculated" description="Hub force along x_H (aft), fixed hub frame" declaredType="Force"/>
+    <Float64 name="hub.Fy" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Hub force along y_H (starboard)" declaredType="Force"/>
+    <Float64 name="hub.Fz" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Hub force along z_H (up, thrust)" declaredType="Force"/>
+    <Float64 name="hub.Mx" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Hub moment about x_H (roll)" declaredType="Torque"/>
+    <Float64 name="hub.My" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Hub moment about y_H (pitch)" declaredType="Torque"/>
+    <Float64 name="hub.Mz" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Hub moment about z_H (the shaft)" declaredType="Torque"/>
     <Float64 name="CT" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Thrust coefficient Fz / (rho pi R^2 (Omega R)^2)"/>
-    <Float64 name="power" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Shaft power" unit="W"/>
-    <Float64 name="torque" valueReference="208" causality="output" variability="continuous" initial="calculated" description="Shaft torque driving the rotor (-Mz)" unit="N.m"/>
+    <Float64 name="power" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Shaft power" declaredType="Power"/>
+    <Float64 name="torque" valueReference="208" causality="output" variability="continuous" initial="calculated" description="Shaft torque driving the rotor (-Mz)" declaredType="Torque"/>
     <Float64 name="inflow.lambda0" valueReference="209" causality="output" variability="continuous" initial="calculated" description="Mean induced inflow ratio"/>
     <Float64 name="inflow.lambda1c" valueReference="210" causality="output" variability="continuous" initial="calculated" description="Induced inflow cos psi harmonic"/>
     <Float64 name="inflow.lambda1s" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Induced inflow sin psi harmonic"/>
-    <Float64 name="blade1.tip_flap" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Blade 1 tip flap deflection w, + up" unit="m"/>
-    <Float64 name="blade1.tip_lag" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Blade 1 tip lag deflection v, + lead" unit="m"/>
-    <Float64 name="blade1.tip_twist" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Blade 1 tip elastic twist, + nose up" unit="rad" displayUnit="deg"/>
-    <Float64 name="azimuth" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Blade 1 azimuth in [0, 2 pi), 0 aft" unit="rad" displayUnit="deg"/>
-    <Float64 name="trim.theta0" valueReference="300" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed collective pitch at 0.75 R" unit="rad" displayUnit="deg"/>
-    <Float64 name="trim.theta1c" valueReference="301" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed lateral cyclic" unit="rad" displayUnit="deg"/>
-    <Float64 name="trim.theta1s" valueReference="302" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed longitudinal cyclic" unit="rad" displayUnit="deg"/>
-    <Float64 name="trim.theta_tail" valueReference="303" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed tail rotor collective" unit="rad" displayUnit="deg"/>
-    <Float64 name="trim.alpha_s" valueReference="304" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed longitudinal shaft tilt, + forward" unit="rad" displayUnit="deg"/>
-    <Float64 name="trim.phi_s" valueReference="305" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed lateral shaft tilt" unit="rad" displayUnit="deg"/>
+    <Float64 name="blade1.tip_flap" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Blade 1 tip flap deflection w, + up" declaredType="Length"/>
+    <Float64 name="blade1.tip_lag" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Blade 1 tip lag deflection v, + lead" declaredType="Length"/>
+    <Float64 name="blade1.tip_twist" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Blade 1 tip elastic twist, + nose up" declaredType="Angle"/>
+    <Float64 name="azimuth" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Blade 1 azimuth in [0, 2 pi), 0 aft" declaredType="Angle"/>
+    <Float64 name="trim.theta0" valueReference="300" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed collective pitch at 0.75 R" declaredType="Angle"/>
+    <Float64 name="trim.theta1c" valueReference="301" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed lateral cyclic" declaredType="Angle"/>
+    <Float64 name="trim.theta1s" valueReference="302" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed longitudinal cyclic" declaredType="Angle"/>
+    <Float64 name="trim.theta_tail" valueReference="303" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed tail rotor collective" declaredType="Angle"/>
+    <Float64 name="trim.alpha_s" valueReference="304" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed longitudinal shaft tilt, + forward" declaredType="Angle"/>
+    <Float64 name="trim.phi_s" valueReference="305" causality="calculatedParameter" variability="fixed" initial="calculated" description="Trimmed lateral shaft tilt" declaredType="Angle"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="200"/>

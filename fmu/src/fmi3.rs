@@ -14,7 +14,6 @@ use crate::ffi::{self, Boundary, Component, array, array_mut, each, guarded, int
 use crate::instance::{Instance, Interface};
 use crate::model_description::INSTANTIATION_TOKEN;
 use crate::problem::{Problem, Severity};
-use crate::variables::{Kind, by_vr, common};
 
 /// The importer's FMI 3 log-message callback.
 struct Logger {
@@ -45,16 +44,6 @@ impl Boundary for Logger {
 unsafe fn call(c: fmi3Instance, name: &str, f: impl FnOnce(&mut Component<Logger>) -> Result<(), Problem>) -> fmi3Status {
     // SAFETY: `c` came from fmi3InstantiateCoSimulation (the importer's contract).
     unsafe { ffi::call::<Logger>(c, name, f) }
-}
-
-/// Checks that `vr` is a variable of the wanted kind: FMI 3 getters and setters are typed
-/// (Int32 for integers, Int64 for enumerations).
-fn expect_kind(vr: u32, enumeration: bool) -> Result<(), Problem> {
-    match by_vr(&common(), vr).map(|v| v.kind) {
-        Some(Kind::Enumeration { .. }) if enumeration => Ok(()),
-        Some(Kind::Integer { .. }) if !enumeration => Ok(()),
-        _ => Err(Problem::error(format!("value reference {vr} is not an {} variable", if enumeration { "Enumeration" } else { "Int32" }))),
-    }
 }
 
 #[unsafe(no_mangle)]
@@ -204,10 +193,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(instance: fmi3Instance, vrs: *const fmi3
 pub unsafe extern "C" fn fmi3GetInt32(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, nValues: usize) -> fmi3Status {
     unsafe {
         call(instance, "fmi3GetInt32", |m| {
-            each(array(vrs, nvr, "valueReferences")?, array_mut(values, nValues, "values")?, |vr, v| {
-                expect_kind(vr, false)?;
-                m.instance.integer(vr).map(|x| *v = x)
-            })
+            each(array(vrs, nvr, "valueReferences")?, array_mut(values, nValues, "values")?, |vr, v| m.instance.integer(vr).map(|x| *v = x))
         })
     }
 }
@@ -216,35 +202,7 @@ pub unsafe extern "C" fn fmi3GetInt32(instance: fmi3Instance, vrs: *const fmi3Va
 pub unsafe extern "C" fn fmi3SetInt32(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, nValues: usize) -> fmi3Status {
     unsafe {
         call(instance, "fmi3SetInt32", |m| {
-            each(array(vrs, nvr, "valueReferences")?, &mut array(values, nValues, "values")?.to_vec(), |vr, v| {
-                expect_kind(vr, false)?;
-                m.instance.set_integer(vr, *v)
-            })
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3GetInt64(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int64, nValues: usize) -> fmi3Status {
-    unsafe {
-        call(instance, "fmi3GetInt64", |m| {
-            each(array(vrs, nvr, "valueReferences")?, array_mut(values, nValues, "values")?, |vr, v| {
-                expect_kind(vr, true)?;
-                m.instance.integer(vr).map(|x| *v = x.into())
-            })
-        })
-    }
-}
-
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi3SetInt64(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int64, nValues: usize) -> fmi3Status {
-    unsafe {
-        call(instance, "fmi3SetInt64", |m| {
-            each(array(vrs, nvr, "valueReferences")?, &mut array(values, nValues, "values")?.to_vec(), |vr, v| {
-                expect_kind(vr, true)?;
-                let value = i32::try_from(*v).map_err(|_| Problem::error(format!("value reference {vr} = {v}: not an item of its enumeration")))?;
-                m.instance.set_integer(vr, value)
-            })
+            each(array(vrs, nvr, "valueReferences")?, &mut array(values, nValues, "values")?.to_vec(), |vr, v| m.instance.set_integer(vr, *v))
         })
     }
 }
@@ -295,6 +253,7 @@ no_variables_of!(
     fmi3GetInt16, fmi3SetInt16: fmi3Int16, "Int16";
     fmi3GetUInt16, fmi3SetUInt16: fmi3UInt16, "UInt16";
     fmi3GetUInt32, fmi3SetUInt32: fmi3UInt32, "UInt32";
+    fmi3GetInt64, fmi3SetInt64: fmi3Int64, "Int64";
     fmi3GetUInt64, fmi3SetUInt64: fmi3UInt64, "UInt64";
     fmi3GetBoolean, fmi3SetBoolean: fmi3Boolean, "Boolean";
 );

@@ -236,10 +236,7 @@ impl Instance {
     }
 
     fn outputs(&mut self) -> Result<&RotorOutputs, Problem> {
-        if !self.phase.after_initialization() {
-            self.expect("reading an output", &[Phase::Initialization])?;
-            self.prepare()?;
-        }
+        self.prepare_if_initializing()?;
         if self.outputs.is_none() {
             self.outputs = Some(self.rotor()?.outputs());
         }
@@ -330,7 +327,12 @@ impl Instance {
     /// Model Exchange: the state slots into `out` (length [`STATE_SLOTS`]).
     pub fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), Problem> {
         self.expect_model_exchange("getContinuousStates")?;
-        self.prepare()?;
+        self.state_slots(out)
+    }
+
+    /// The state slots; any interface (importers read the state variables in Co-Simulation too).
+    fn state_slots(&mut self, out: &mut [f64]) -> Result<(), Problem> {
+        self.prepare_if_initializing()?;
         let x = self.rotor()?.state();
         for (o, i) in out.iter_mut().zip(self.slot_indices()?) {
             *o = i.map_or(0.0, |i| x[i]);
@@ -358,7 +360,12 @@ impl Instance {
     /// Model Exchange: the state derivatives into `out` (zero for unused slots).
     pub fn derivatives(&mut self, out: &mut [f64]) -> Result<(), Problem> {
         self.expect_model_exchange("getDerivatives")?;
-        self.prepare()?;
+        self.derivative_slots(out)
+    }
+
+    /// The derivative slots; any interface.
+    fn derivative_slots(&mut self, out: &mut [f64]) -> Result<(), Problem> {
+        self.prepare_if_initializing()?;
         let rotor = self.rotor()?;
         let mut dx = vec![0.0; rotor.state_len()];
         rotor.derivatives(&mut dx);
@@ -368,6 +375,15 @@ impl Instance {
         }
         for (o, i) in out.iter_mut().zip(self.slot_indices()?) {
             *o = i.map_or(0.0, |i| dx[i]);
+        }
+        Ok(())
+    }
+
+    /// In initialization mode, builds the rotor so that calculated values can be read.
+    fn prepare_if_initializing(&mut self) -> Result<(), Problem> {
+        if !self.phase.after_initialization() {
+            self.expect("reading a calculated value", &[Phase::Initialization])?;
+            self.prepare()?;
         }
         Ok(())
     }
@@ -385,19 +401,17 @@ impl Instance {
                 Ok(output(self.outputs()?, what))
             }
             _ if (vr::FIRST_TRIM..vr::FIRST_TRIM + TRIM_RESULTS.len() as u32).contains(&vr) => {
-                if !self.phase.after_initialization() {
-                    self.prepare()?;
-                }
+                self.prepare_if_initializing()?;
                 Ok(self.trim[(vr - vr::FIRST_TRIM) as usize])
             }
             _ if (STATE_VR..STATE_VR + STATE_SLOTS as u32).contains(&vr) => {
                 let mut x = vec![0.0; STATE_SLOTS];
-                self.continuous_states(&mut x)?;
+                self.state_slots(&mut x)?;
                 Ok(x[(vr - STATE_VR) as usize])
             }
             _ if (DERIVATIVE_VR..DERIVATIVE_VR + STATE_SLOTS as u32).contains(&vr) => {
                 let mut dx = vec![0.0; STATE_SLOTS];
-                self.derivatives(&mut dx)?;
+                self.derivative_slots(&mut dx)?;
                 Ok(dx[(vr - DERIVATIVE_VR) as usize])
             }
             _ => Err(unknown("real", vr)),
@@ -432,12 +446,12 @@ impl Instance {
         self.expect(&format!("setting parameter `{name}`"), &[Phase::Instantiated, Phase::Initialization])
     }
 
-    /// Value of the integer or enumeration variable `vr`.
+    /// Value of the integer variable `vr`.
     pub fn integer(&self, vr: u32) -> Result<i32, Problem> {
         self.parameters.integer(vr).ok_or_else(|| unknown("integer", vr))
     }
 
-    /// Sets the integer or enumeration parameter `vr`.
+    /// Sets the integer parameter `vr`.
     pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), Problem> {
         if self.parameters.integer(vr).is_none() {
             return Err(unknown("integer", vr));

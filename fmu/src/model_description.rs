@@ -6,9 +6,9 @@
 
 use std::fmt::Write;
 
-use crate::units::{UNITS, base_unit_attributes, default_display};
+use crate::units::{UNITS, base_unit_attributes, default_display, unit};
 use crate::variables::{
-    Causality, DERIVATIVE_VR, ENUMERATIONS, Kind, STATE_SLOTS, STATE_VR, Variability, Variable, common, derivative_unit, state_slot,
+    Causality, DERIVATIVE_VR, Kind, STATE_SLOTS, STATE_VR, Variability, Variable, common, derivative_unit, state_slot,
 };
 
 /// The model identifier: the shared library's name inside the FMU.
@@ -45,7 +45,6 @@ pub fn fmi2() -> String {
     let _ = writeln!(x, "  <ModelExchange modelIdentifier=\"{MODEL_IDENTIFIER}\" completedIntegratorStepNotNeeded=\"true\" {flags}/>");
     let _ = writeln!(x, "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" {flags}/>");
     unit_definitions(&mut x);
-    type_definitions(&mut x, ("<SimpleType", "\n      <Enumeration>"), "        ", "      </Enumeration>\n    </SimpleType>");
     default_experiment(&mut x);
     x.push_str("  <ModelVariables>\n");
     for v in &table {
@@ -92,10 +91,14 @@ pub fn fmi3() -> String {
         "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" canReturnEarlyAfterIntermediateUpdate=\"false\" hasEventMode=\"false\" providesIntermediateUpdate=\"false\"/>"
     );
     unit_definitions(&mut x);
-    type_definitions(&mut x, ("<EnumerationType", ""), "      ", "    </EnumerationType>");
+    x.push_str("  <TypeDefinitions>\n");
+    for u in &UNITS {
+        let _ = writeln!(x, "    <Float64Type name=\"{}\" quantity=\"{}\"{}/>", u.quantity, u.quantity, unit_attributes(Some(u.name)));
+    }
+    x.push_str("  </TypeDefinitions>\n");
     default_experiment(&mut x);
     x.push_str("  <ModelVariables>\n");
-    x.push_str("    <Float64 name=\"time\" valueReference=\"0\" causality=\"independent\" variability=\"continuous\" unit=\"s\" description=\"Simulation time\"/>\n");
+    x.push_str("    <Float64 name=\"time\" valueReference=\"0\" causality=\"independent\" variability=\"continuous\" declaredType=\"Time\" description=\"Simulation time\"/>\n");
     for v in &table {
         fmi3_variable(&mut x, v);
     }
@@ -116,20 +119,6 @@ fn header(version: &str, identity: &str) -> String {
         escape(DESCRIPTION),
         env!("CARGO_PKG_VERSION")
     )
-}
-
-/// The enumeration types: `open` is the element that starts a type and what follows its
-/// attributes, `indent` the items' indentation, `close` what ends a type.
-fn type_definitions(x: &mut String, open: (&str, &str), indent: &str, close: &str) {
-    x.push_str("  <TypeDefinitions>\n");
-    for e in ENUMERATIONS {
-        let _ = writeln!(x, "    {} name=\"{}\" description=\"{}\">{}", open.0, e.name, escape(e.description), open.1);
-        for (name, value, description) in e.items {
-            let _ = writeln!(x, "{indent}<Item name=\"{name}\" value=\"{value}\" description=\"{}\"/>", escape(description));
-        }
-        let _ = writeln!(x, "{close}");
-    }
-    x.push_str("  </TypeDefinitions>\n");
 }
 
 fn unit_definitions(x: &mut String) {
@@ -228,7 +217,6 @@ fn fmi2_variable(x: &mut String, v: &Variable) {
             format!("<Real{}{}{}{}/>", unit_attributes(unit), optional("min", min), optional("max", max), optional("start", start))
         }
         Kind::Integer { start, min, max } => format!("<Integer min=\"{min}\" max=\"{max}\" start=\"{start}\"/>"),
-        Kind::Enumeration { declared_type, start } => format!("<Enumeration declaredType=\"{declared_type}\" start=\"{start}\"/>"),
         Kind::String { start } => format!("<String{}/>", optional("start", start.map(escape))),
     };
     let _ = writeln!(x, "    <ScalarVariable {}>\n      {element}\n    </ScalarVariable>", attributes(v));
@@ -237,16 +225,15 @@ fn fmi2_variable(x: &mut String, v: &Variable) {
 fn fmi3_variable(x: &mut String, v: &Variable) {
     let common = attributes(v);
     let _ = match v.kind {
-        Kind::Real { unit, start, min, max } => writeln!(
+        Kind::Real { unit: u, start, min, max } => writeln!(
             x,
             "    <Float64 {common}{}{}{}{}/>",
-            unit_attributes(unit),
+            optional("declaredType", u.and_then(unit).map(|u| u.quantity)),
             optional("min", min),
             optional("max", max),
             optional("start", start)
         ),
         Kind::Integer { start, min, max } => writeln!(x, "    <Int32 {common} min=\"{min}\" max=\"{max}\" start=\"{start}\"/>"),
-        Kind::Enumeration { declared_type, start } => writeln!(x, "    <Enumeration {common} declaredType=\"{declared_type}\" start=\"{start}\"/>"),
         Kind::String { start: Some(start) } => writeln!(x, "    <String {common}>\n      <Start value=\"{}\"/>\n    </String>", escape(start)),
         Kind::String { start: None } => writeln!(x, "    <String {common}/>"),
     };

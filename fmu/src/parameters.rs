@@ -7,7 +7,7 @@ use flexrotor::case::Case;
 use flexrotor::sim::{AeroModel, InflowModel, SimOptions};
 
 use crate::problem::Problem;
-use crate::variables::{AERO, Enumeration, INFLOW, Kind, MODE, PARAMETERS, Variable, vr};
+use crate::variables::{AERO, Choices, INFLOW, Kind, MODE, PARAMETERS, Variable, vr};
 
 /// What the FMU does at initialization (the `mode` parameter).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,11 +23,11 @@ pub enum Mode {
 pub struct Parameters {
     /// `case`: a built-in name, a file in the FMU's resources/ or a case file path.
     pub case: String,
-    /// `mode` (enumeration value).
+    /// `mode` (a [`MODE`] code).
     pub mode: i32,
-    /// `aero` (enumeration value).
+    /// `aero` (an [`AERO`] code).
     pub aero: i32,
-    /// `inflow` (enumeration value).
+    /// `inflow` (an [`INFLOW`] code).
     pub inflow: i32,
     /// `n_modes`.
     pub n_modes: i32,
@@ -56,7 +56,7 @@ fn real_start(vr: u32) -> f64 {
 
 fn integer_start(vr: u32) -> i32 {
     match parameter(vr).kind {
-        Kind::Integer { start, .. } | Kind::Enumeration { start, .. } => start,
+        Kind::Integer { start, .. } => start,
         _ => unreachable!("parameter {vr} is an integer"),
     }
 }
@@ -112,7 +112,7 @@ impl Parameters {
         Ok(())
     }
 
-    /// The integer or enumeration parameter `vr`, if `vr` is one.
+    /// The integer parameter `vr`, if `vr` is one.
     pub fn integer(&self, vr: u32) -> Option<i32> {
         Some(match vr {
             vr::MODE => self.mode,
@@ -123,18 +123,18 @@ impl Parameters {
         })
     }
 
-    /// Sets the integer or enumeration parameter `vr` after checking it.
+    /// Sets the integer parameter `vr` after checking it (a coded choice against its items).
     pub fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), Problem> {
         let v = parameter(vr);
-        let (slot, enumeration) = match vr {
+        let (slot, choices) = match vr {
             vr::MODE => (&mut self.mode, Some(MODE)),
             vr::AERO => (&mut self.aero, Some(AERO)),
             vr::INFLOW => (&mut self.inflow, Some(INFLOW)),
             vr::N_MODES => (&mut self.n_modes, None),
             _ => unreachable!("the caller passes integer parameters only"),
         };
-        match (enumeration, v.kind) {
-            (Some(e), _) => check_item(v.name, &e, value)?,
+        match (choices, v.kind) {
+            (Some(choices), _) => check_choice(v.name, choices, value)?,
             (None, Kind::Integer { min, max, .. }) if !(min..=max).contains(&value) => {
                 return Err(Problem::error(format!("`{}` = {value}: must lie in [{min}, {max}]", v.name)));
             }
@@ -232,10 +232,10 @@ pub fn check_real(v: &Variable, value: f64) -> Result<(), Problem> {
     Ok(())
 }
 
-fn check_item(name: &str, e: &Enumeration, value: i32) -> Result<(), Problem> {
-    if e.items.iter().any(|(_, v, _)| *v == value) {
+fn check_choice(name: &str, choices: Choices, value: i32) -> Result<(), Problem> {
+    if choices.iter().any(|(_, v)| *v == value) {
         return Ok(());
     }
-    let items: Vec<String> = e.items.iter().map(|(n, v, _)| format!("{v} = {n}")).collect();
+    let items: Vec<String> = choices.iter().map(|(n, v)| format!("{v} = {n}")).collect();
     Err(Problem::error(format!("`{name}` = {value}: not one of {}", items.join(", "))))
 }

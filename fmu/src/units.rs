@@ -8,6 +8,8 @@
 pub struct Unit {
     /// The name the variable table uses.
     pub name: &'static str,
+    /// The physical quantity (FMI `quantity`; the FMI 3 type definition's name).
+    pub quantity: &'static str,
     /// Exponents `[kg, m, s, rad]`.
     pub base: [i32; 4],
     /// Display units and their factors.
@@ -19,16 +21,21 @@ const RPM_PER_RAD_S: f64 = 30.0 / std::f64::consts::PI;
 
 /// Every unit the variable table uses.
 pub const UNITS: [Unit; 9] = [
-    Unit { name: "rad", base: [0, 0, 0, 1], display: &[("deg", DEG_PER_RAD)] },
-    Unit { name: "rad/s", base: [0, 0, -1, 1], display: &[("deg/s", DEG_PER_RAD), ("rpm", RPM_PER_RAD_S)] },
-    Unit { name: "m", base: [0, 1, 0, 0], display: &[] },
-    Unit { name: "m/s", base: [0, 1, -1, 0], display: &[] },
-    Unit { name: "s", base: [0, 0, 1, 0], display: &[] },
-    Unit { name: "kg/m3", base: [1, -3, 0, 0], display: &[] },
-    Unit { name: "N", base: [1, 1, -2, 0], display: &[] },
-    Unit { name: "N.m", base: [1, 2, -2, 0], display: &[] },
-    Unit { name: "W", base: [1, 2, -3, 0], display: &[] },
+    Unit { name: "rad", quantity: "Angle", base: [0, 0, 0, 1], display: &[("deg", DEG_PER_RAD)] },
+    Unit { name: "rad/s", quantity: "AngularVelocity", base: [0, 0, -1, 1], display: &[("deg/s", DEG_PER_RAD), ("rpm", RPM_PER_RAD_S)] },
+    Unit { name: "m", quantity: "Length", base: [0, 1, 0, 0], display: &[] },
+    Unit { name: "m/s", quantity: "Velocity", base: [0, 1, -1, 0], display: &[] },
+    Unit { name: "s", quantity: "Time", base: [0, 0, 1, 0], display: &[] },
+    Unit { name: "kg/m3", quantity: "Density", base: [1, -3, 0, 0], display: &[] },
+    Unit { name: "N", quantity: "Force", base: [1, 1, -2, 0], display: &[] },
+    Unit { name: "N.m", quantity: "Torque", base: [1, 2, -2, 0], display: &[] },
+    Unit { name: "W", quantity: "Power", base: [1, 2, -3, 0], display: &[] },
 ];
+
+/// The unit named `name`, if the table defines it.
+pub fn unit(name: &str) -> Option<&'static Unit> {
+    UNITS.iter().find(|u| u.name == name)
+}
 
 /// The display unit a variable of `unit` shows by default (degrees for angles).
 pub fn default_display(unit: &str) -> Option<&'static str> {

@@ -52,13 +52,6 @@ pub enum Kind {
         /// Upper bound.
         max: i32,
     },
-    /// An enumeration (FMI 2 Enumeration over Integer, FMI 3 Enumeration over Int64).
-    Enumeration {
-        /// The type's name in TypeDefinitions.
-        declared_type: &'static str,
-        /// Start value (an item's value).
-        start: i32,
-    },
     /// A string.
     String {
         /// Start value (`None` for calculated variables).
@@ -83,40 +76,16 @@ pub struct Variable {
     pub description: &'static str,
 }
 
-/// An enumeration type: name, description and its items `(name, value, description)`.
-#[derive(Clone, Copy, Debug)]
-pub struct Enumeration {
-    /// Type name.
-    pub name: &'static str,
-    /// What it selects.
-    pub description: &'static str,
-    /// Items, values from 1.
-    pub items: &'static [(&'static str, i32, &'static str)],
-}
+/// The coded choices of an integer parameter, `(name, value)`. Integers rather than FMI
+/// enumerations, which libcosim ignores.
+pub type Choices = &'static [(&'static str, i32)];
 
 /// `mode`: what happens at initialization.
-pub const MODE: Enumeration = Enumeration {
-    name: "Mode",
-    description: "What the FMU does at initialization",
-    items: &[
-        ("march", 1, "march in time from the blades at rest"),
-        ("trim", 2, "coupled propulsive trim for the initial airspeed, then march from the trimmed periodic state"),
-    ],
-};
+pub const MODE: Choices = &[("march", 1), ("trim", 2)];
 /// `aero`: section aerodynamics.
-pub const AERO: Enumeration = Enumeration {
-    name: "Aerodynamics",
-    description: "Section aerodynamics",
-    items: &[("quasi-steady", 1, "quasi-steady strip theory"), ("leishman-beddoes", 2, "Leishman-Beddoes indicial aerodynamics")],
-};
+pub const AERO: Choices = &[("quasi-steady", 1), ("leishman-beddoes", 2)];
 /// `inflow`: rotor inflow model.
-pub const INFLOW: Enumeration = Enumeration {
-    name: "Inflow",
-    description: "Rotor inflow model",
-    items: &[("drees", 1, "Drees linear inflow, momentum mean"), ("pitt-peters", 2, "three-state Pitt-Peters dynamic inflow")],
-};
-/// Every enumeration type used by the table.
-pub const ENUMERATIONS: [Enumeration; 3] = [MODE, AERO, INFLOW];
+pub const INFLOW: Choices = &[("drees", 1), ("pitt-peters", 2)];
 
 /// Largest `n_modes` the FMU accepts; it also sizes the Model Exchange state slots.
 pub const MAX_MODES: usize = 10;
@@ -130,11 +99,11 @@ pub const STATE_SLOTS: usize = 2 * MAX_MODES * MAX_BLADES + 4;
 pub mod vr {
     /// `case` (string).
     pub const CASE: u32 = 1;
-    /// `mode` (enumeration [`super::MODE`]).
+    /// `mode` (integer, items of [`super::MODE`]).
     pub const MODE: u32 = 2;
-    /// `aero` (enumeration [`super::AERO`]).
+    /// `aero` (integer, items of [`super::AERO`]).
     pub const AERO: u32 = 3;
-    /// `inflow` (enumeration [`super::INFLOW`]).
+    /// `inflow` (integer, items of [`super::INFLOW`]).
     pub const INFLOW: u32 = 4;
     /// `n_modes` (integer).
     pub const N_MODES: u32 = 5;
@@ -167,6 +136,11 @@ const fn parameter(name: &'static str, vr: u32, kind: Kind, description: &'stati
     Variable { name, vr, causality: Causality::Parameter, variability: Variability::Fixed, kind, description }
 }
 
+/// An integer choosing item 1 or 2 of its [`Choices`].
+const fn choice(start: i32) -> Kind {
+    Kind::Integer { start, min: 1, max: 2 }
+}
+
 const fn real(unit: &'static str, start: f64, min: f64, max: f64) -> Kind {
     Kind::Real { unit: Some(unit), start: Some(start), min: Some(min), max: Some(max) }
 }
@@ -190,9 +164,9 @@ pub const PARAMETERS: [Variable; 10] = [
         Kind::String { start: Some("baseline") },
         "Case: a built-in name (baseline, symmetric_a, symmetric_b, symmetric_c, antisymmetric, baseline_twisted) or a case file path",
     ),
-    parameter("mode", vr::MODE, Kind::Enumeration { declared_type: "Mode", start: 1 }, "march: from rest; trim: coupled trim first, then march from it"),
-    parameter("aero", vr::AERO, Kind::Enumeration { declared_type: "Aerodynamics", start: 1 }, "Section aerodynamics"),
-    parameter("inflow", vr::INFLOW, Kind::Enumeration { declared_type: "Inflow", start: 2 }, "Inflow model"),
+    parameter("mode", vr::MODE, choice(1), "1 = march: from the blades at rest; 2 = trim: coupled propulsive trim, then march from it"),
+    parameter("aero", vr::AERO, choice(1), "Section aerodynamics: 1 = quasi-steady, 2 = Leishman-Beddoes"),
+    parameter("inflow", vr::INFLOW, choice(2), "Inflow: 1 = Drees (momentum mean), 2 = Pitt-Peters dynamic inflow"),
     parameter(
         "n_modes",
         vr::N_MODES,
@@ -322,9 +296,4 @@ pub fn state_slot(slot: usize) -> (String, Option<&'static str>, String) {
 /// Unit of the time derivative of a state of unit `unit` (`None`: no unit).
 pub fn derivative_unit(unit: Option<&str>) -> Option<&'static str> {
     unit.map(|_| "rad/s")
-}
-
-/// A variable's table entry by value reference, or `None` (states are not in the table).
-pub fn by_vr(table: &[Variable], vr: u32) -> Option<&Variable> {
-    table.binary_search_by_key(&vr, |v| v.vr).ok().map(|i| &table[i])
 }
