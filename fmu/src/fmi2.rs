@@ -2,8 +2,11 @@
 //! arguments, call [`Instance`] and turn its [`Problem`]s into a status and a logger message.
 //! Every function is written against the header's types and checked against its
 //! function-pointer type at compile time (the `signatures` block at the end).
+//!
+//! Safety: each `unsafe` entry point relies on the caller keeping the FMI standard's contract
+//! (pointers from this FMU, arrays of the stated lengths, NUL-terminated strings).
 
-#![allow(non_snake_case, non_upper_case_globals)]
+#![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
 use std::ffi::{CString, c_char};
 
@@ -48,22 +51,26 @@ unsafe fn call(c: fmi2Component, name: &str, f: impl FnOnce(&mut Component<Logge
     unsafe { ffi::call::<Logger>(c, name, f) }
 }
 
+/// `fmi2GetTypesPlatform` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
     c"default".as_ptr()
 }
 
+/// `fmi2GetVersion` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
+/// `fmi2SetDebugLogging` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, _logging_on: fmi2Boolean, _n: usize, _categories: *const fmi2String) -> fmi2Status {
     // Warnings and errors are always logged; there are no other categories.
     unsafe { call(c, "fmi2SetDebugLogging", |_| Ok(())) }
 }
 
+/// `fmi2Instantiate` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Instantiate(
     instanceName: fmi2String,
@@ -106,12 +113,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
     }
 }
 
+/// `fmi2FreeInstance` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     // SAFETY: made by fmi2Instantiate, freed once (the importer's contract).
     unsafe { ffi::free::<Logger>(c) }
 }
 
+/// `fmi2SetupExperiment` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetupExperiment(
     c: fmi2Component,
@@ -124,21 +133,25 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     unsafe { call(c, "fmi2SetupExperiment", |m| m.instance.setup_experiment(startTime)) }
 }
 
+/// `fmi2EnterInitializationMode` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
     unsafe { call(c, "fmi2EnterInitializationMode", |m| m.instance.enter_initialization()) }
 }
 
+/// `fmi2ExitInitializationMode` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
     unsafe { call(c, "fmi2ExitInitializationMode", |m| m.instance.exit_initialization()) }
 }
 
+/// `fmi2Terminate` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     unsafe { call(c, "fmi2Terminate", |m| m.instance.terminate()) }
 }
 
+/// `fmi2Reset` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     unsafe {
@@ -149,6 +162,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     }
 }
 
+/// `fmi2GetReal` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
     unsafe {
@@ -159,6 +173,7 @@ pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueRefer
     }
 }
 
+/// `fmi2GetInteger` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
     unsafe {
@@ -169,11 +184,13 @@ pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueRe
     }
 }
 
+/// `fmi2GetBoolean` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *mut fmi2Boolean) -> fmi2Status {
     unsafe { call(c, "fmi2GetBoolean", |_| no_variables("Boolean", array(vr, nvr, "vr")?)) }
 }
 
+/// `fmi2GetString` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
     unsafe {
@@ -184,6 +201,7 @@ pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueRef
     }
 }
 
+/// `fmi2SetReal` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
     unsafe {
@@ -194,6 +212,7 @@ pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueRefer
     }
 }
 
+/// `fmi2SetInteger` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
     unsafe {
@@ -204,11 +223,13 @@ pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueRe
     }
 }
 
+/// `fmi2SetBoolean` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, _value: *const fmi2Boolean) -> fmi2Status {
     unsafe { call(c, "fmi2SetBoolean", |_| no_variables("Boolean", array(vr, nvr, "vr")?)) }
 }
 
+/// `fmi2SetString` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
     unsafe {
@@ -219,26 +240,31 @@ pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueRef
     }
 }
 
+/// `fmi2GetFMUstate` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     unsafe { call(c, "fmi2GetFMUstate", |m| ffi::save_state(&m.instance, FMUstate)) }
 }
 
+/// `fmi2SetFMUstate` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     unsafe { call(c, "fmi2SetFMUstate", |m| m.instance.restore(saved(FMUstate)?)) }
 }
 
+/// `fmi2FreeFMUstate` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     unsafe { call(c, "fmi2FreeFMUstate", |_| ffi::free_state(FMUstate)) }
 }
 
+/// `fmi2SerializedFMUstateSize` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
     unsafe { call(c, "fmi2SerializedFMUstateSize", |_| put(size, saved(FMUstate)?.serialize().len(), "size")) }
 }
 
+/// `fmi2SerializeFMUstate` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
     unsafe {
@@ -248,6 +274,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
     }
 }
 
+/// `fmi2DeSerializeFMUstate` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
     unsafe {
@@ -257,6 +284,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedSta
     }
 }
 
+/// `fmi2GetDirectionalDerivative` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: fmi2Component,
@@ -270,11 +298,13 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     unsafe { call(c, "fmi2GetDirectionalDerivative", |_| Err(Problem::error("not provided (providesDirectionalDerivative is false)"))) }
 }
 
+/// `fmi2EnterEventMode` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
     unsafe { call(c, "fmi2EnterEventMode", |m| m.instance.enter_event_mode()) }
 }
 
+/// `fmi2NewDiscreteStates` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
     unsafe {
@@ -285,11 +315,13 @@ pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2
     }
 }
 
+/// `fmi2EnterContinuousTimeMode` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
     unsafe { call(c, "fmi2EnterContinuousTimeMode", |m| m.instance.enter_continuous_time_mode()) }
 }
 
+/// `fmi2CompletedIntegratorStep` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     c: fmi2Component,
@@ -305,6 +337,7 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     }
 }
 
+/// `fmi2SetTime` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, time: fmi2Real) -> fmi2Status {
     unsafe { call(c, "fmi2SetTime", |m| m.instance.set_time(time)) }
@@ -314,6 +347,7 @@ fn check_state_count(nx: usize) -> Result<(), Problem> {
     if nx == STATE_SLOTS { Ok(()) } else { Err(Problem::error(format!("nx = {nx}: the FMU has {STATE_SLOTS} continuous states"))) }
 }
 
+/// `fmi2SetContinuousStates` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
     unsafe {
@@ -324,6 +358,7 @@ pub unsafe extern "C" fn fmi2SetContinuousStates(c: fmi2Component, x: *const fmi
     }
 }
 
+/// `fmi2GetContinuousStates` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
     unsafe {
@@ -334,6 +369,7 @@ pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2R
     }
 }
 
+/// `fmi2GetDerivatives` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut fmi2Real, nx: usize) -> fmi2Status {
     unsafe {
@@ -344,11 +380,13 @@ pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut 
     }
 }
 
+/// `fmi2GetEventIndicators` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status {
     unsafe { call(c, "fmi2GetEventIndicators", |_| if ni == 0 { Ok(()) } else { Err(Problem::error(format!("ni = {ni}: the FMU has no event indicators"))) }) }
 }
 
+/// `fmi2GetNominalsOfContinuousStates` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
     unsafe {
@@ -360,6 +398,7 @@ pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_n
     }
 }
 
+/// `fmi2SetRealInputDerivatives` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     c: fmi2Component,
@@ -371,6 +410,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     unsafe { call(c, "fmi2SetRealInputDerivatives", |_| Err(Problem::error("not provided (canInterpolateInputs is false)"))) }
 }
 
+/// `fmi2GetRealOutputDerivatives` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     c: fmi2Component,
@@ -382,6 +422,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     unsafe { call(c, "fmi2GetRealOutputDerivatives", |_| Err(Problem::error("not provided (maxOutputDerivativeOrder is 0)"))) }
 }
 
+/// `fmi2DoStep` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2DoStep(
     c: fmi2Component,
@@ -392,6 +433,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     unsafe { call(c, "fmi2DoStep", |m| m.instance.do_step(currentCommunicationPoint, communicationStepSize)) }
 }
 
+/// `fmi2CancelStep` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     unsafe { call(c, "fmi2CancelStep", |_| Err(Problem::error("steps are synchronous: nothing to cancel"))) }
@@ -401,11 +443,13 @@ fn no_status() -> Result<(), Problem> {
     Err(Problem::error("steps are synchronous: no pending status"))
 }
 
+/// `fmi2GetStatus` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, _s: fmi2StatusKind, _value: *mut fmi2Status) -> fmi2Status {
     unsafe { call(c, "fmi2GetStatus", |_| no_status()) }
 }
 
+/// `fmi2GetRealStatus` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
     unsafe {
@@ -418,11 +462,13 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
     }
 }
 
+/// `fmi2GetIntegerStatus` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, _s: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
     unsafe { call(c, "fmi2GetIntegerStatus", |_| no_status()) }
 }
 
+/// `fmi2GetBooleanStatus` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
     unsafe {
@@ -435,6 +481,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
     }
 }
 
+/// `fmi2GetStringStatus` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, _s: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
     unsafe { call(c, "fmi2GetStringStatus", |_| no_status()) }

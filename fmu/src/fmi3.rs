@@ -3,8 +3,11 @@
 //! types the FMU does not provide (Model Exchange, Scheduled Execution, clocks, event mode,
 //! variable types without variables) answer fmi3Error with a message. Signatures are checked
 //! against the header's function-pointer types at compile time (the `signatures` block).
+//!
+//! Safety: each `unsafe` entry point relies on the caller keeping the FMI standard's contract
+//! (pointers from this FMU, arrays of the stated lengths, NUL-terminated strings).
 
-#![allow(non_snake_case, non_upper_case_globals)]
+#![allow(non_snake_case, non_upper_case_globals, clippy::missing_safety_doc)]
 
 use std::ffi::c_char;
 
@@ -46,17 +49,20 @@ unsafe fn call(c: fmi3Instance, name: &str, f: impl FnOnce(&mut Component<Logger
     unsafe { ffi::call::<Logger>(c, name, f) }
 }
 
+/// `fmi3GetVersion` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub extern "C" fn fmi3GetVersion() -> *const c_char {
     c"3.0".as_ptr()
 }
 
+/// `fmi3SetDebugLogging` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetDebugLogging(instance: fmi3Instance, _loggingOn: fmi3Boolean, _n: usize, _categories: *const fmi3String) -> fmi3Status {
     // Warnings and errors are always logged; there are no other categories.
     unsafe { call(instance, "fmi3SetDebugLogging", |_| Ok(())) }
 }
 
+/// `fmi3InstantiateModelExchange` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     _instanceName: fmi3String,
@@ -72,6 +78,7 @@ pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     std::ptr::null_mut()
 }
 
+/// `fmi3InstantiateCoSimulation` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     instanceName: fmi3String,
@@ -110,6 +117,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     }
 }
 
+/// `fmi3InstantiateScheduledExecution` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _instanceName: fmi3String,
@@ -128,12 +136,14 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     std::ptr::null_mut()
 }
 
+/// `fmi3FreeInstance` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(instance: fmi3Instance) {
     // SAFETY: made by fmi3InstantiateCoSimulation, freed once (the importer's contract).
     unsafe { ffi::free::<Logger>(instance) }
 }
 
+/// `fmi3EnterInitializationMode` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterInitializationMode(
     instance: fmi3Instance,
@@ -151,16 +161,19 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     }
 }
 
+/// `fmi3ExitInitializationMode` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {
     unsafe { call(instance, "fmi3ExitInitializationMode", |m| m.instance.exit_initialization()) }
 }
 
+/// `fmi3Terminate` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Terminate(instance: fmi3Instance) -> fmi3Status {
     unsafe { call(instance, "fmi3Terminate", |m| m.instance.terminate()) }
 }
 
+/// `fmi3Reset` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     unsafe {
@@ -171,6 +184,7 @@ pub unsafe extern "C" fn fmi3Reset(instance: fmi3Instance) -> fmi3Status {
     }
 }
 
+/// `fmi3GetFloat64` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetFloat64(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Float64, nValues: usize) -> fmi3Status {
     unsafe {
@@ -180,6 +194,7 @@ pub unsafe extern "C" fn fmi3GetFloat64(instance: fmi3Instance, vrs: *const fmi3
     }
 }
 
+/// `fmi3SetFloat64` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetFloat64(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *const fmi3Float64, nValues: usize) -> fmi3Status {
     unsafe {
@@ -189,6 +204,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(instance: fmi3Instance, vrs: *const fmi3
     }
 }
 
+/// `fmi3GetInt32` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetInt32(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *mut fmi3Int32, nValues: usize) -> fmi3Status {
     unsafe {
@@ -198,6 +214,7 @@ pub unsafe extern "C" fn fmi3GetInt32(instance: fmi3Instance, vrs: *const fmi3Va
     }
 }
 
+/// `fmi3SetInt32` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetInt32(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *const fmi3Int32, nValues: usize) -> fmi3Status {
     unsafe {
@@ -207,6 +224,7 @@ pub unsafe extern "C" fn fmi3SetInt32(instance: fmi3Instance, vrs: *const fmi3Va
     }
 }
 
+/// `fmi3GetString` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetString(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *mut fmi3String, nValues: usize) -> fmi3Status {
     unsafe {
@@ -220,6 +238,7 @@ pub unsafe extern "C" fn fmi3GetString(instance: fmi3Instance, vrs: *const fmi3V
     }
 }
 
+/// `fmi3SetString` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetString(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, values: *const fmi3String, nValues: usize) -> fmi3Status {
     unsafe {
@@ -234,11 +253,13 @@ pub unsafe extern "C" fn fmi3SetString(instance: fmi3Instance, vrs: *const fmi3V
 /// Getters and setters of the types the FMU has no variables of.
 macro_rules! no_variables_of {
     ($($get:ident, $set:ident: $t:ty, $kind:literal;)*) => {$(
+        #[doc = concat!("`", stringify!($get), "` (FMI 3.0): the FMU has no variables of this type.")]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $get(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, _values: *mut $t, _n: usize) -> fmi3Status {
             unsafe { call(instance, stringify!($get), |_| no_variables($kind, array(vrs, nvr, "valueReferences")?)) }
         }
 
+        #[doc = concat!("`", stringify!($set), "` (FMI 3.0): the FMU has no variables of this type.")]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $set(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, _values: *const $t, _n: usize) -> fmi3Status {
             unsafe { call(instance, stringify!($set), |_| no_variables($kind, array(vrs, nvr, "valueReferences")?)) }
@@ -258,6 +279,7 @@ no_variables_of!(
     fmi3GetBoolean, fmi3SetBoolean: fmi3Boolean, "Boolean";
 );
 
+/// `fmi3GetBinary` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetBinary(
     instance: fmi3Instance,
@@ -270,6 +292,7 @@ pub unsafe extern "C" fn fmi3GetBinary(
     unsafe { call(instance, "fmi3GetBinary", |_| no_variables("Binary", array(vrs, nvr, "valueReferences")?)) }
 }
 
+/// `fmi3SetBinary` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetBinary(
     instance: fmi3Instance,
@@ -282,11 +305,13 @@ pub unsafe extern "C" fn fmi3SetBinary(
     unsafe { call(instance, "fmi3SetBinary", |_| no_variables("Binary", array(vrs, nvr, "valueReferences")?)) }
 }
 
+/// `fmi3GetClock` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetClock(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, _values: *mut fmi3Clock) -> fmi3Status {
     unsafe { call(instance, "fmi3GetClock", |_| no_variables("Clock", array(vrs, nvr, "valueReferences")?)) }
 }
 
+/// `fmi3SetClock` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetClock(instance: fmi3Instance, vrs: *const fmi3ValueReference, nvr: usize, _values: *const fmi3Clock) -> fmi3Status {
     unsafe { call(instance, "fmi3SetClock", |_| no_variables("Clock", array(vrs, nvr, "valueReferences")?)) }
@@ -296,11 +321,13 @@ fn not_provided(what: &str) -> Result<(), Problem> {
     Err(Problem::error(format!("not provided: {what}")))
 }
 
+/// `fmi3GetNumberOfVariableDependencies` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetNumberOfVariableDependencies(instance: fmi3Instance, _vr: fmi3ValueReference, _n: *mut usize) -> fmi3Status {
     unsafe { call(instance, "fmi3GetNumberOfVariableDependencies", |_| not_provided("variable dependencies (every output depends on every input)")) }
 }
 
+/// `fmi3GetVariableDependencies` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetVariableDependencies(
     instance: fmi3Instance,
@@ -314,31 +341,37 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     unsafe { call(instance, "fmi3GetVariableDependencies", |_| not_provided("variable dependencies (every output depends on every input)")) }
 }
 
+/// `fmi3GetFMUState` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
     unsafe { call(instance, "fmi3GetFMUState", |m| ffi::save_state(&m.instance, FMUState)) }
 }
 
+/// `fmi3SetFMUState` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetFMUState(instance: fmi3Instance, FMUState: fmi3FMUState) -> fmi3Status {
     unsafe { call(instance, "fmi3SetFMUState", |m| m.instance.restore(saved(FMUState)?)) }
 }
 
+/// `fmi3FreeFMUState` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeFMUState(instance: fmi3Instance, FMUState: *mut fmi3FMUState) -> fmi3Status {
     unsafe { call(instance, "fmi3FreeFMUState", |_| ffi::free_state(FMUState)) }
 }
 
+/// `fmi3SerializedFMUStateSize` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SerializedFMUStateSize(instance: fmi3Instance, FMUState: fmi3FMUState, size: *mut usize) -> fmi3Status {
     unsafe { call(instance, "fmi3SerializedFMUStateSize", |_| put(size, saved(FMUState)?.serialize().len(), "size")) }
 }
 
+/// `fmi3SerializeFMUState` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SerializeFMUState(instance: fmi3Instance, FMUState: fmi3FMUState, serializedState: *mut fmi3Byte, size: usize) -> fmi3Status {
     unsafe { call(instance, "fmi3SerializeFMUState", |_| ffi::serialize_state(saved(FMUState)?, array_mut(serializedState, size, "serializedState")?)) }
 }
 
+/// `fmi3DeserializeFMUState` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3DeserializeFMUState(instance: fmi3Instance, serializedState: *const fmi3Byte, size: usize, FMUState: *mut fmi3FMUState) -> fmi3Status {
     unsafe {
@@ -350,6 +383,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(instance: fmi3Instance, seriali
 /// `(instance, rest...) -> fmi3Status`.
 macro_rules! not_provided {
     ($($f:ident($($arg:ident: $t:ty),*) => $what:literal;)*) => {$(
+        #[doc = concat!("`", stringify!($f), "` (FMI 3.0): not provided; answers fmi3Error.")]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $f(instance: fmi3Instance, $($arg: $t),*) -> fmi3Status {
             $(let _ = $arg;)*
@@ -403,6 +437,7 @@ not_provided!(
     fmi3ActivateModelPartition(clock: fmi3ValueReference, activationTime: fmi3Float64) => "Scheduled Execution";
 );
 
+/// `fmi3DoStep` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3DoStep(
     instance: fmi3Instance,
