@@ -5,7 +5,7 @@
 #   FlexRotor-fmi3.fmu  FMI 3.0 Co-Simulation, binaries/x86_64-linux/
 # Both hold the same shared library (fmu/ crate), the modelDescription.xml generated from the
 # variable table (fmu/src/variables.rs) and the rotor case files in resources/.
-# Prints the two FMU paths.
+# Packs with Python's zipfile (no zip tool needed). Prints the two FMU paths.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -24,12 +24,14 @@ package() { # package <fmu name> <model description file> <platform folder>
     mkdir -p "$dir/binaries/$3" "$dir/resources" "$dir/documentation"
     cp "$stage/xml/$2" "$dir/modelDescription.xml"
     cp "$library" "$dir/binaries/$3/FlexRotor.so"
+    # The release profile keeps line tables for backtraces; the FMU ships without them.
+    if command -v strip >/dev/null; then strip --strip-debug "$dir/binaries/$3/FlexRotor.so"; fi
     for case in "$root"/cases/*.toml; do
         grep -q '^\[rotor\]' "$case" && cp "$case" "$dir/resources/"
     done
     cp "$root/docs/fmu.md" "$dir/documentation/"
     rm -f "$out/$1"
-    (cd "$dir" && zip -q -r "$out/$1" modelDescription.xml binaries resources documentation)
+    (cd "$dir" && python3 -m zipfile -c "$out/$1" modelDescription.xml binaries resources documentation)
     echo "$out/$1"
 }
 package FlexRotor.fmu FlexRotor-fmi2.xml linux64
