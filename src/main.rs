@@ -32,6 +32,8 @@ enum Command {
     Fan(cli::modes::FanArgs),
     /// Coupled propulsive trim with the elastic blades: controls, power, response, loads.
     Trim(cli::trim::TrimArgs),
+    /// Whole-rotor Floquet stability about the trim (multiblade coordinates, dynamic inflow).
+    Stability(cli::stability::StabilityArgs),
 }
 
 fn main() -> ExitCode {
@@ -43,6 +45,7 @@ fn main() -> ExitCode {
         Command::Modes(args) => cli::modes::run_modes(&args),
         Command::Fan(args) => cli::modes::run_fan(&args),
         Command::Trim(args) => cli::trim::run(&args),
+        Command::Stability(args) => cli::stability::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

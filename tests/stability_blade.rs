@@ -4,6 +4,7 @@ use flexrotor::beam::ModeLabel;
 use flexrotor::case::Case;
 use flexrotor::stability::blade::blade_stability;
 use flexrotor::stability::floquet::FloquetOptions;
+use flexrotor::stability::linear::LinearizedBlade;
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::solver::NewtonOptions;
 
@@ -11,10 +12,11 @@ fn lag_mode(name: &str) -> (f64, f64, f64) {
     let case = Case::resolve(name).unwrap();
     let problem = TrimProblem::new(&case, 0.0, 1.225, 8).unwrap();
     let trim = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() }).unwrap();
-    let options = FloquetOptions { tolerance: 3e-5, initial_steps: 72, segments: 6, max_steps: 1 << 13 };
-    let (_, modes) = blade_stability(&problem.blade, &trim.operating, &trim.response, &options).unwrap();
+    let blade = LinearizedBlade::new(&problem.blade, &trim.operating, &trim.response, 48).unwrap();
+    let options = FloquetOptions { tolerance: 1e-6, initial_steps: 64, segments: 1, max_steps: 1 << 13 };
+    let (_, modes) = blade_stability(&blade, &options).unwrap();
     let lag = modes.iter().find(|m| m.label == ModeLabel::Lag && m.index == 1).expect("lag 1 identified");
-    let structural = problem.blade.modes.modes.iter().find(|m| m.label == ModeLabel::Lag && m.index == 1).unwrap().omega / problem.blade.beam.omega;
+    let structural = blade.modes.modes.iter().find(|m| m.label == ModeLabel::Lag && m.index == 1).unwrap().omega / blade.omega;
     (lag.decay_rate, lag.frequency_per_rev, structural)
 }
 

@@ -104,3 +104,32 @@ fn bad_input_is_an_error_not_a_panic() {
     .unwrap_err();
     assert!(err.to_string().contains("did not converge"), "{err}");
 }
+
+/// A system periodic up to a symmetry, `A(t + T) = S A(t) S` with `S^2 = I`, has the period 2T:
+/// the generalized monodromy `S Phi(T)` gives the same decay rates as the plain analysis over
+/// 2T, and its multipliers squared are those of `Phi(2T)`.
+#[test]
+fn symmetric_analysis_over_half_the_period_equals_the_full_period() {
+    let t = 1.3;
+    let s = Mat::<f64>::from_fn(4, 4, |i, j| if i != j { 0.0 } else if i == 1 || i == 3 { -1.0 } else { 1.0 });
+    let fill = |time: f64, a: &mut Mat<f64>| {
+        let c = (PI * time / t).cos();
+        let even = [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0], [-4.0, 0.0, -0.1, 0.0], [0.0, -9.0, 0.0, -0.2]];
+        for i in 0..4 {
+            for j in 0..4 {
+                // Coupling between the flipped and the kept states changes sign every T.
+                let flips = (i == 1 || i == 3) != (j == 1 || j == 3);
+                a[(i, j)] = even[i][j] + if flips && i >= 2 { 1.5 * c } else { 0.0 };
+            }
+        }
+    };
+    let half = flexrotor::stability::floquet::analyse_symmetric(4, t, Some(&s), &FloquetOptions::default(), fill).unwrap();
+    let full = analyse(4, 2.0 * t, &FloquetOptions::default(), fill).unwrap();
+    let mut a: Vec<f64> = half.exponents().iter().map(|e| e.re).collect();
+    let mut b: Vec<f64> = full.exponents().iter().map(|e| e.re).collect();
+    a.sort_by(f64::total_cmp);
+    b.sort_by(f64::total_cmp);
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).abs() < 1e-8, "{a:?} vs {b:?}");
+    }
+}

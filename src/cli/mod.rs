@@ -5,6 +5,7 @@ pub mod figures;
 pub mod modes;
 pub mod paper;
 pub mod section;
+pub mod stability;
 pub mod trim;
 pub mod validate;
 

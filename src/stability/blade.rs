@@ -1,26 +1,20 @@
-//! Isolated-blade Floquet stability about a periodic response: the modal blade equations
-//! linearized along the trimmed periodic solution, in the rotating frame, quasi-steady
-//! aerodynamics (as the paper's stability analysis), no dynamic inflow yet.
+//! Isolated-blade Floquet stability: one blade's equations linearized along the trimmed
+//! periodic response ([`super::linear`]), in the rotating frame, without inflow dynamics.
 //!
-//! With `x = [d eta; d eta']` and `'` = d/dpsi, `x' = A(psi) x` with
-//! `A = [0, I; -M^-1 dF/d eta, -M^-1 dF/d eta']`, the Jacobians taken along the periodic
-//! solution (exact structural part, aerodynamic part by central differences; see
-//! `response::blade`). Period 2 pi in psi, so the exponents come out per rev; times Omega they
-//! are in 1/s. For identical blades with no inflow coupling, the multiblade transformation of
-//! these rotating-frame exponents gives the fixed-frame ones shifted by integer multiples of
-//! i Omega: the decay rates (real parts) are the same, so the regressive lag decay rate of
-//! the paper's Figs. 7 and 10 is the rotating lag mode's.
+//! With `x = [xi; xi']` and `' = d/dpsi`, `x' = A(psi) x`, `A = [0, I; -M^-1 K, -M^-1 C]`,
+//! period 2 pi: the exponents come out per rev; times Omega they are in 1/s. For identical
+//! blades without inflow coupling, the multiblade transformation shifts these exponents' frequencies
+//! by integer multiples of Omega and keeps their decay rates (checked in
+//! tests/stability_rotor.rs against [`super::rotor`]).
 
-use std::cell::RefCell;
-use std::collections::HashMap;
-
-use faer::Mat;
+use faer::c64;
 use faer::linalg::solvers::Solve;
 
 use super::floquet::{self, FloquetAnalysis, FloquetOptions, StabilityError};
+use super::labels::Layout;
+use super::linear::LinearizedBlade;
+use super::mbc::Multiblade;
 use crate::beam::ModeLabel;
-use crate::response::blade::{ModalBlade, Operating};
-use crate::response::fet::{PeriodicResponse, SecondOrderSystem};
 
 /// A blade mode's Floquet result.
 #[derive(Clone, Debug, PartialEq)]
@@ -37,46 +31,42 @@ pub struct BladeModeStability {
     pub damping_ratio: f64,
 }
 
-/// Floquet analysis of one blade about its periodic response; one entry per conjugate pair
-/// (positive frequency) or real exponent, labelled by the dominant blade mode.
-pub fn blade_stability(blade: &ModalBlade, op: &Operating, response: &PeriodicResponse, options: &FloquetOptions) -> Result<(FloquetAnalysis, Vec<BladeModeStability>), StabilityError> {
-    let problem = blade.problem(op);
-    let n = problem.dofs();
-    let mass_lu = problem.mass().partial_piv_lu();
-    let cache: RefCell<HashMap<u64, Mat<f64>>> = RefCell::new(HashMap::new());
-    let system = |psi: f64| -> Mat<f64> {
-        if let Some(a) = cache.borrow().get(&psi.to_bits()) {
-            return a.clone();
+/// Floquet analysis of one linearized blade; one entry per conjugate pair (positive
+/// frequency) or real exponent, labelled by the blade mode as the rotor's eigenvalues are
+/// ([`super::labels`], one blade, collective only).
+pub fn blade_stability(blade: &LinearizedBlade, options: &FloquetOptions) -> Result<(FloquetAnalysis, Vec<BladeModeStability>), StabilityError> {
+    let n = blade.dofs();
+    let mass_lu = blade.mass.partial_piv_lu();
+    let analysis = floquet::analyse(2 * n, std::f64::consts::TAU, options, |psi, a| {
+        let m = blade.at(psi);
+        let (k, c) = (mass_lu.solve(&m.stiffness), mass_lu.solve(&m.damping));
+        for i in 0..n {
+            a[(i, n + i)] = 1.0;
+            for j in 0..n {
+                a[(n + i, j)] = -k[(i, j)];
+                a[(n + i, n + j)] = -c[(i, j)];
+            }
         }
-        let (eta, eta_psi) = response.at(psi);
-        let (mut d_eta, mut d_rate) = (Mat::<f64>::zeros(n, n), Mat::<f64>::zeros(n, n));
-        problem.force_jacobian(psi, &eta, &eta_psi, &mut d_eta, &mut d_rate);
-        let (k, c) = (mass_lu.solve(&d_eta), mass_lu.solve(&d_rate));
-        let a = Mat::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
-            (true, true) => 0.0,
-            (true, false) => f64::from(u8::from(j - n == i)),
-            (false, true) => -k[(i - n, j)],
-            (false, false) => -c[(i - n, j - n)],
-        });
-        cache.borrow_mut().insert(psi.to_bits(), a.clone());
-        a
-    };
-    let analysis = floquet::analyse(2 * n, std::f64::consts::TAU, options, |psi, a| a.copy_from(system(psi)))?;
-    let omega = blade.beam.omega;
-    let mut modes = Vec::new();
-    for (j, eta) in analysis.exponents_resolved().iter().enumerate() {
-        if eta.im < -1e-9 {
-            continue;
-        }
-        let dominant = (0..n).max_by(|&a, &b| analysis.eigenvectors[(a, j)].norm().total_cmp(&analysis.eigenvectors[(b, j)].norm())).unwrap_or(0);
-        let mode = &blade.modes.modes[dominant];
-        modes.push(BladeModeStability {
-            label: mode.label,
-            index: mode.index,
-            decay_rate: -eta.re * omega,
-            frequency_per_rev: eta.im,
-            damping_ratio: -eta.re / eta.norm().max(1e-300),
-        });
-    }
-    Ok((analysis, modes))
+    })?;
+    let mbc = Multiblade::new(1).ok_or_else(|| StabilityError::Input("one blade".into()))?;
+    let layout = Layout { mbc: &mbc, modes: &blade.modes.modes, omega: blade.omega, inflow_weights: Vec::new() };
+    let kept: Vec<(usize, c64)> = analysis.exponents_resolved().into_iter().enumerate().filter(|(_, eta)| eta.im >= -1e-9).collect();
+    let vectors: Vec<Vec<c64>> = kept.iter().map(|(j, _)| (0..2 * n).map(|i| analysis.eigenvectors[(i, *j)]).collect()).collect();
+    let exponents: Vec<c64> = kept.iter().map(|(_, eta)| c64::new(eta.re, eta.im.max(0.0))).collect();
+    let assigned = layout.assigned_modes(&vectors, &exponents);
+    let out = exponents
+        .iter()
+        .zip(assigned)
+        .map(|(eta, mode)| {
+            let mode = &blade.modes.modes[mode.unwrap_or(0)];
+            BladeModeStability {
+                label: mode.label,
+                index: mode.index,
+                decay_rate: -eta.re * blade.omega,
+                frequency_per_rev: eta.im,
+                damping_ratio: -eta.re / eta.norm().max(f64::MIN_POSITIVE),
+            }
+        })
+        .collect();
+    Ok((analysis, out))
 }

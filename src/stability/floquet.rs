@@ -59,13 +59,14 @@ pub enum StabilityError {
 pub struct FloquetAnalysis {
     /// Period T (s, or the time unit of A).
     pub period: f64,
-    /// The monodromy matrix Phi(T).
+    /// The monodromy matrix Phi(T) (with a symmetry S, the generalized `S Phi(T)`).
     pub monodromy: Mat<f64>,
     /// Floquet multipliers (eigenvalues of Phi(T)).
     pub multipliers: Vec<c64>,
     /// Eigenvectors of Phi(T), one column per multiplier.
     pub eigenvectors: Mat<c64>,
-    /// Eigenvalues of the period-averaged system matrix, for frequency resolution.
+    /// Eigenvalues of the period-averaged system matrix (with a symmetry S, of the average
+    /// over 2T, `(A0 + S A0 S) / 2`), for frequency resolution.
     pub averaged_eigenvalues: Vec<c64>,
     /// Eigenvectors of the period-averaged system matrix.
     pub averaged_eigenvectors: Mat<c64>,
@@ -73,14 +74,34 @@ pub struct FloquetAnalysis {
     pub steps: usize,
     /// Relative error estimate of the monodromy matrix.
     pub error_estimate: f64,
+    /// The frequency ambiguity of the exponents: `2 pi / T`, or `pi / T` with a symmetry
+    /// (whose exponents are those of the 2T-periodic system).
+    pub frequency_step: f64,
 }
 
 /// Floquet analysis of `x' = A(t) x` with period `period`; `fill_a(t, a)` writes A(t) into `a`
 /// (n x n, zeroed before each call).
-pub fn analyse<F>(n: usize, period: f64, options: &FloquetOptions, mut fill_a: F) -> Result<FloquetAnalysis, StabilityError>
+pub fn analyse<F>(n: usize, period: f64, options: &FloquetOptions, fill_a: F) -> Result<FloquetAnalysis, StabilityError>
 where
     F: FnMut(f64, &mut Mat<f64>),
 {
+    analyse_symmetric(n, period, None, options, fill_a)
+}
+
+/// Floquet analysis of a system periodic up to a symmetry: `A(t + T) = S A(t) S` with an
+/// involution `S` (`S^2 = I`), so that `A` has the period 2T. Then `Phi(2T) = (S Phi(T))^2`,
+/// and the eigenvalues of the generalized monodromy `S Phi(T)` are multipliers over T whose
+/// exponents `ln(lambda)/T` are those of the 2T-periodic system, at half the integration
+/// cost; their frequencies are known modulo `pi / T` ([`FloquetAnalysis::frequency_step`]).
+/// (The multiblade equations of an even-bladed rotor: shifting psi by 2 pi / N flips the sign
+/// of the differential coordinate.) `None` is `S = I`.
+pub fn analyse_symmetric<F>(n: usize, period: f64, symmetry: Option<&Mat<f64>>, options: &FloquetOptions, mut fill_a: F) -> Result<FloquetAnalysis, StabilityError>
+where
+    F: FnMut(f64, &mut Mat<f64>),
+{
+    if symmetry.is_some_and(|s| s.nrows() != n || s.ncols() != n) {
+        return Err(StabilityError::Input(format!("the symmetry matrix must be {n} x {n}")));
+    }
     if n == 0 || !(period > 0.0 && period.is_finite()) || options.segments == 0 || options.initial_steps == 0 {
         return Err(StabilityError::Input(format!(
             "Floquet analysis needs n > 0 states (got {n}), a positive period (got {period}) and at least one segment and step"
@@ -93,7 +114,7 @@ where
         let estimate = max_abs(&(&fine - &coarse)) / 15.0 / max_abs(&fine).max(1.0);
         steps *= 2;
         if estimate <= options.tolerance {
-            return decompose(n, period, fine, steps, estimate, &mut fill_a);
+            return decompose(n, period, symmetry, fine, steps, estimate, &mut fill_a);
         }
         if 2 * steps > options.max_steps {
             return Err(StabilityError::NotConverged { estimate, steps, tolerance: options.tolerance });
@@ -101,6 +122,9 @@ where
         coarse = fine;
     }
 }
+
+/// The most azimuths the period-averaged matrix is sampled at.
+const AVERAGING_POINTS: usize = 64;
 
 fn max_abs(m: &Mat<f64>) -> f64 {
     let mut worst: f64 = 0.0;
@@ -141,13 +165,20 @@ fn monodromy<F: FnMut(f64, &mut Mat<f64>)>(n: usize, period: f64, steps: usize, 
 fn decompose<F: FnMut(f64, &mut Mat<f64>)>(
     n: usize,
     period: f64,
+    symmetry: Option<&Mat<f64>>,
     monodromy: Mat<f64>,
     steps: usize,
     error_estimate: f64,
     fill_a: &mut F,
 ) -> Result<FloquetAnalysis, StabilityError> {
+    let (monodromy, averaged) = match symmetry {
+        Some(s) => {
+            let averaged = averaged_matrix(n, period, steps, fill_a);
+            (s * &monodromy, (&averaged + s * &averaged * s) * 0.5)
+        }
+        None => (monodromy, averaged_matrix(n, period, steps, fill_a)),
+    };
     let eigen = monodromy.eigen().map_err(|_| StabilityError::Eigen { what: "monodromy" })?;
-    let averaged = averaged_matrix(n, period, steps, fill_a);
     let averaged_eigen = averaged.eigen().map_err(|_| StabilityError::Eigen { what: "period-averaged" })?;
     Ok(FloquetAnalysis {
         period,
@@ -158,11 +189,14 @@ fn decompose<F: FnMut(f64, &mut Mat<f64>)>(
         monodromy,
         steps,
         error_estimate,
+        frequency_step: if symmetry.is_some() { 0.5 } else { 1.0 } * std::f64::consts::TAU / period,
     })
 }
 
-/// `(1/T) int_0^T A dt` by the midpoint rule on the integration grid.
+/// `(1/T) int_0^T A dt` by the midpoint rule with the integration's steps, at most
+/// [`AVERAGING_POINTS`] (spectrally accurate for a smooth periodic A).
 fn averaged_matrix<F: FnMut(f64, &mut Mat<f64>)>(n: usize, period: f64, steps: usize, fill_a: &mut F) -> Mat<f64> {
+    let steps = steps.min(AVERAGING_POINTS);
     let mut sum = Mat::<f64>::zeros(n, n);
     let mut a = Mat::<f64>::zeros(n, n);
     for k in 0..steps {
@@ -182,11 +216,11 @@ impl FloquetAnalysis {
             .collect()
     }
 
-    /// Characteristic exponents with each frequency shifted by the multiple of `2 pi / T` that
-    /// brings it nearest the frequency of the period-averaged system's eigenvalue whose
-    /// eigenvector matches best (largest modal assurance criterion).
+    /// Characteristic exponents with each frequency shifted by the multiple of
+    /// [`Self::frequency_step`] that brings it nearest the frequency of the period-averaged
+    /// system's eigenvalue whose eigenvector matches best (largest modal assurance criterion).
     pub fn exponents_resolved(&self) -> Vec<c64> {
-        let omega = std::f64::consts::TAU / self.period;
+        let omega = self.frequency_step;
         self.exponents()
             .iter()
             .enumerate()

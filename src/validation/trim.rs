@@ -4,11 +4,8 @@
 
 use std::fmt::Write;
 
-use crate::beam::ModeLabel;
 use crate::case::Case;
 use crate::loads::harmonics::harmonic;
-use crate::stability::blade::blade_stability;
-use crate::stability::floquet::FloquetOptions;
 use crate::trim::coupled::{TrimProblem, TrimSolution};
 use crate::trim::solver::NewtonOptions;
 
@@ -26,25 +23,12 @@ struct Point {
     /// 4/rev amplitudes of the six hub loads over the steady Fz (forces) and Mz (moments).
     four_per_rev: [f64; 6],
     controls_deg: [f64; 5],
-    /// Lag 1 decay rate (1/s) of the isolated blade about the trim, at the stability points.
-    lag_decay: Option<f64>,
 }
-
-/// Advance ratios at which the lag stability is computed.
-const STABILITY_MU: [f64; 5] = [0.0, 0.10, 0.20, 0.30, 0.35];
 
 fn trim_point(case: &Case, mu: f64) -> Result<Point, String> {
     let problem = TrimProblem::new(case, mu, 1.225, 8).map_err(|e| e.to_string())?;
     let s = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() }).map_err(|e| e.to_string())?;
-    let lag_decay = if STABILITY_MU.iter().any(|m| (m - mu).abs() < 1e-9) { Some(lag_decay(&problem, &s)?) } else { None };
-    Ok(Point { lag_decay, ..summarize(&problem, &s) })
-}
-
-/// The first lag mode's decay rate (1/s) from the isolated-blade Floquet analysis.
-fn lag_decay(problem: &TrimProblem, s: &TrimSolution) -> Result<f64, String> {
-    let options = FloquetOptions { tolerance: 3e-5, initial_steps: 72, segments: 6, max_steps: 1 << 13 };
-    let (_, modes) = blade_stability(&problem.blade, &s.operating, &s.response, &options).map_err(|e| e.to_string())?;
-    modes.iter().find(|m| m.label == ModeLabel::Lag && m.index == 1).map(|m| m.decay_rate).ok_or_else(|| "no lag 1 mode identified".to_string())
+    Ok(summarize(&problem, &s))
 }
 
 fn summarize(problem: &TrimProblem, s: &TrimSolution) -> Point {
@@ -68,7 +52,6 @@ fn summarize(problem: &TrimProblem, s: &TrimSolution) -> Point {
         tip_twist_deg: twist.to_degrees(),
         four_per_rev,
         controls_deg: [c.theta_75, c.theta_1c, c.theta_1s, c.alpha_s, c.phi_s].map(f64::to_degrees),
-        lag_decay: None,
     }
 }
 
@@ -133,46 +116,7 @@ pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
     }
     out += &twist_table(&sweeps);
     out += &forward_flight_table(&sweeps);
-    out += &lag_table(&sweeps);
     Ok(out)
-}
-
-fn lag_table(sweeps: &[Vec<(f64, Result<Point, String>)>]) -> String {
-    let mut out = String::from(
-        "## 4. Lag mode stability about the trim\n\nDecay rate (1/s, positive is stable) of the first \
-         lag mode of the isolated blade, Floquet analysis of the modal equations linearized along the \
-         trimmed periodic response (rotating frame, quasi-steady aerodynamics, no dynamic inflow yet; \
-         for identical blades without inflow coupling these are also the fixed-frame regressive lag \
-         decay rates of the paper's Figs. 7 and 10), beside the paper's trends:\n\n| blade |",
-    );
-    for mu in STABILITY_MU {
-        let _ = write!(out, " mu = {mu:.2} |");
-    }
-    out += " the paper |\n|---|";
-    out += &"---|".repeat(STABILITY_MU.len() + 1);
-    out += "\n";
-    let trends = ["", "above the baseline in hover, below at high speed", "below the baseline", "well above the baseline everywhere (up to +300%)", "below the pretwisted baseline", ""];
-    let decay = |points: &[(f64, Result<Point, String>)], mu: f64| {
-        points.iter().find(|(m, _)| (m - mu).abs() < 1e-9).and_then(|(_, p)| p.as_ref().ok()).and_then(|p| p.lag_decay)
-    };
-    for ((name, points), trend) in BLADES.iter().zip(sweeps).zip(trends).take(5) {
-        let _ = write!(out, "| {name} |");
-        for mu in STABILITY_MU {
-            match (decay(points, mu), decay(&sweeps[0], mu)) {
-                (Some(d), Some(base)) if *name != "baseline" => {
-                    let _ = write!(out, " {d:.3} ({:+.0}%) |", 100.0 * (d / base - 1.0));
-                }
-                (Some(d), _) => {
-                    let _ = write!(out, " {d:.3} |");
-                }
-                (None, _) => out += " no trim |",
-            }
-        }
-        let _ = writeln!(out, " {trend} |");
-    }
-    out + "\nPercentages are against the untwisted baseline at the same advance ratio. The \
-          antisymmetric blade's comparison blade in the paper is pretwisted; its lag stability is not \
-          computed here yet.\n\n"
 }
 
 fn twist_table(sweeps: &[Vec<(f64, Result<Point, String>)>]) -> String {

@@ -1,0 +1,173 @@
+//! `flexrotor stability <case>... --mu 0:0.35:0.05 [--ct-sigma 0.07] [--json] [--plot FILE]`:
+//! whole-rotor Floquet stability in multiblade coordinates with dynamic inflow about the
+//! coupled trim at each advance ratio; the eigenvalue table per point and the regressive lag
+//! decay rate against mu for all cases on one plot (the paper's Figs. 7 and 10).
+
+use std::path::{Path, PathBuf};
+
+use flexrotor::case::Case;
+use flexrotor::stability::rotor::{self, EigenvalueEntry, RotorOptions};
+use flexrotor::trim::coupled::TrimProblem;
+use flexrotor::trim::solver::NewtonOptions;
+use plotters::prelude::*;
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::{CommandResult, print_json};
+
+/// Arguments of `flexrotor stability`.
+#[derive(clap::Args)]
+pub struct StabilityArgs {
+    /// One or more built-in rotor cases (see `flexrotor cases`) or case files.
+    #[arg(required = true)]
+    cases: Vec<String>,
+    /// Advance ratios: one value, a list `0,0.1,0.2`, or a range `start:stop:step`.
+    #[arg(long, default_value = "0:0.35:0.05")]
+    mu: String,
+    /// Trim to this blade loading C_T / sigma instead of the case's gross weight.
+    #[arg(long)]
+    ct_sigma: Option<f64>,
+    /// Air density (kg/m^3); sea level by default.
+    #[arg(long, default_value_t = 1.225)]
+    density: f64,
+    /// Number of blade modes.
+    #[arg(long, default_value_t = 8)]
+    modes: usize,
+    /// Leave the Pitt-Peters inflow states out (blades only).
+    #[arg(long)]
+    no_dynamic_inflow: bool,
+    /// Write one JSON document to stdout.
+    #[arg(long)]
+    json: bool,
+    /// Write the regressive lag decay rate against mu of every case as an SVG plot.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+}
+
+/// One analysed point.
+#[derive(Serialize)]
+struct Point {
+    case: String,
+    mu: f64,
+    /// Regressive lag decay rate (1/s, positive is stable), if the mode was identified.
+    regressive_lag_decay: Option<f64>,
+    /// Why the point has no result.
+    error: Option<String>,
+    eigenvalues: Vec<EigenvalueEntry>,
+}
+
+/// Parses `0.35`, `0,0.1,0.2` or `start:stop:step` (stop included within step/1000).
+pub fn parse_advance_ratios(text: &str) -> Result<Vec<f64>, String> {
+    let number = |s: &str| s.trim().parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("--mu: `{s}` is not a number (in `{text}`)"));
+    let parts: Vec<&str> = text.split(':').collect();
+    let values = match parts.as_slice() {
+        [start, stop, step] => {
+            let (start, stop, step) = (number(start)?, number(stop)?, number(step)?);
+            if !(step > 0.0) || stop < start {
+                return Err(format!("--mu `{text}`: a range needs start <= stop and a positive step"));
+            }
+            let count = ((stop - start) / step + 1e-3).floor() as usize;
+            (0..=count).map(|k| start + step * k as f64).collect()
+        }
+        [list] => list.split(',').map(number).collect::<Result<Vec<f64>, String>>()?,
+        _ => return Err(format!("--mu `{text}`: expected a value, a comma list or start:stop:step")),
+    };
+    match values.iter().find(|v| !(0.0..=0.5).contains(*v)) {
+        Some(v) => Err(format!("--mu: advance ratio {v} is outside [0, 0.5]")),
+        None => Ok(values),
+    }
+}
+
+/// Trims and analyses every (case, mu) point, both cores, and reports.
+pub fn run(args: &StabilityArgs) -> CommandResult {
+    let mus = parse_advance_ratios(&args.mu)?;
+    if let Some(v) = args.ct_sigma.filter(|v| !(v.is_finite() && *v > 0.0)) {
+        return Err(format!("--ct-sigma {v}: must be positive").into());
+    }
+    let cases: Vec<Case> = args.cases.iter().map(|c| Case::resolve(c)).collect::<Result<_, _>>()?;
+    let options = RotorOptions { dynamic_inflow: !args.no_dynamic_inflow, ..RotorOptions::default() };
+    let jobs: Vec<(&Case, f64)> = cases.iter().flat_map(|c| mus.iter().map(move |&mu| (c, mu))).collect();
+    eprintln!("trimming and analysing {} points ...", jobs.len());
+    let points: Vec<Point> = jobs.par_iter().map(|&(case, mu)| point(case, mu, args, &options)).collect();
+    if let Some(path) = &args.plot {
+        let curves: Vec<(String, Vec<(f64, f64)>)> = cases
+            .iter()
+            .map(|c| (c.name.clone(), points.iter().filter(|p| p.case == c.name).filter_map(|p| p.regressive_lag_decay.map(|d| (p.mu, d))).collect()))
+            .collect();
+        draw_lag_damping(path, "Regressive lag decay rate", &curves)?;
+        eprintln!("wrote {}", path.display());
+    }
+    if args.json {
+        return print_json(&points);
+    }
+    for p in &points {
+        print_point(p);
+    }
+    Ok(())
+}
+
+fn point(case: &Case, mu: f64, args: &StabilityArgs, options: &RotorOptions) -> Point {
+    let result = (|| -> Result<Vec<EigenvalueEntry>, Box<dyn std::error::Error + Send + Sync>> {
+        let mut problem = TrimProblem::new(case, mu, args.density, args.modes)?;
+        if let Some(ct_sigma) = args.ct_sigma {
+            let radius = problem.blade.beam.radius;
+            let sigma = case.rotor.as_ref().map(|r| r.solidity(radius)).ok_or("the case has no [rotor] table")?;
+            let tip = problem.flight.omega * radius;
+            problem.vehicle.weight = ct_sigma * sigma * args.density * std::f64::consts::PI * radius * radius * tip * tip;
+        }
+        let trim = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() })?;
+        Ok(rotor::analyse(&problem, &trim, options)?.entries)
+    })();
+    match result {
+        Ok(eigenvalues) => {
+            let regressive_lag_decay = eigenvalues.iter().find(|e| e.label == "regressive lag 1").map(|e| -e.real);
+            Point { case: case.name.clone(), mu, regressive_lag_decay, error: None, eigenvalues }
+        }
+        Err(e) => Point { case: case.name.clone(), mu, regressive_lag_decay: None, error: Some(e.to_string()), eigenvalues: Vec::new() },
+    }
+}
+
+fn print_point(p: &Point) {
+    println!("`{}` at mu = {:.3}", p.case, p.mu);
+    if let Some(e) = &p.error {
+        println!("  no result: {e}");
+        return;
+    }
+    println!("  {:<26} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8}", "mode", "real 1/s", "imag 1/s", "f (Hz)", "rot /rev", "decay/rev", "zeta");
+    for e in &p.eigenvalues {
+        println!(
+            "  {:<26} {:>10.4} {:>10.3} {:>9.3} {:>9.3} {:>9.4} {:>8.4}",
+            e.label, e.real, e.imag, e.frequency_hz, e.frequency_rotating_per_rev, e.decay_rate_per_rev, e.damping_ratio
+        );
+    }
+}
+
+/// The regressive lag decay rate (1/s) against mu, one curve per named series (the form of
+/// Smith & Chopra 1993, Figs. 7 and 10).
+pub fn draw_lag_damping(path: &Path, title: &str, curves: &[(String, Vec<(f64, f64)>)]) -> CommandResult {
+    let points = || curves.iter().flat_map(|(_, c)| c.iter());
+    let mu_max = points().map(|p| p.0).fold(0.05, f64::max);
+    let decay_max = points().map(|p| p.1).fold(0.0, f64::max);
+    let decay_min = points().map(|p| p.1).fold(0.0, f64::min);
+    let root = SVGBackend::new(path, (800, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 20))
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..mu_max * 1.02, decay_min * 1.1..decay_max * 1.1 + 1e-9)?;
+    chart.configure_mesh().x_desc("advance ratio mu").y_desc("regressive lag decay rate -Re (1/s)").draw()?;
+    let colours = [RGBColor(0, 90, 200), RGBColor(200, 60, 0), RGBColor(0, 150, 60), RGBColor(120, 0, 160), RGBColor(160, 120, 0), RGBColor(0, 0, 0)];
+    for ((name, curve), colour) in curves.iter().zip(colours.iter().cycle()) {
+        let colour = *colour;
+        chart
+            .draw_series(LineSeries::new(curve.iter().copied(), colour.stroke_width(2)))?
+            .label(name.clone())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+        chart.draw_series(curve.iter().map(|&p| Circle::new(p, 3, colour.filled())))?;
+    }
+    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
+    root.present()?;
+    Ok(())
+}

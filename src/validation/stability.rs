@@ -1,0 +1,99 @@
+//! Validation of the rotor stability: the regressive lag decay rate against mu for the five
+//! spars and the pretwisted comparison blade, beside the trends of Smith & Chopra 1993
+//! (Figs. 7 and 10 and their text).
+
+use std::fmt::Write;
+
+use rayon::prelude::*;
+
+use crate::case::Case;
+use crate::stability::rotor::{self, RotorOptions};
+use crate::trim::coupled::TrimProblem;
+use crate::trim::solver::NewtonOptions;
+
+/// The blades and the blade each is compared with (the antisymmetric blade against the
+/// pretwisted baseline, as in the paper), with the paper's trend.
+const BLADES: [(&str, &str, &str); 6] = [
+    ("baseline", "", ""),
+    ("symmetric_a", "baseline", "above the baseline in hover, below at high speed"),
+    ("symmetric_b", "baseline", "below the baseline"),
+    ("symmetric_c", "baseline", "far above the baseline everywhere (up to +300%)"),
+    ("baseline_twisted", "", ""),
+    ("antisymmetric", "baseline_twisted", "below the pretwisted baseline"),
+];
+/// Advance ratios of the table.
+const MU: [f64; 5] = [0.0, 0.10, 0.20, 0.30, 0.35];
+
+/// The regressive lag decay rate (1/s) of a trimmed case, or why there is none.
+pub fn regressive_lag_decay(name: &str, mu: f64, options: &RotorOptions) -> Result<f64, String> {
+    let case = Case::resolve(name).map_err(|e| e.to_string())?;
+    let problem = TrimProblem::new(&case, mu, 1.225, 8).map_err(|e| e.to_string())?;
+    let trim = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() }).map_err(|e| e.to_string())?;
+    rotor::analyse(&problem, &trim, options).map_err(|e| e.to_string())?.regressive_lag_decay().ok_or_else(|| "no regressive lag mode identified".into())
+}
+
+/// The lag stability section as Markdown; the points run on all cores.
+pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
+    let options = RotorOptions::default();
+    let jobs: Vec<(usize, usize)> = (0..BLADES.len()).flat_map(|b| (0..MU.len()).map(move |m| (b, m))).collect();
+    let results: Vec<Result<f64, String>> = jobs.par_iter().map(|&(b, m)| regressive_lag_decay(BLADES[b].0, MU[m], &options)).collect();
+    let decay = |b: usize, m: usize| results[b * MU.len() + m].as_ref().ok().copied();
+    let index = |name: &str| BLADES.iter().position(|b| b.0 == name);
+    let mut out = String::from(
+        "## 4. Lag mode stability about the trim\n\nRegressive lag decay rate (1/s, positive is stable) \
+         of the whole rotor: Floquet analysis in multiblade coordinates over the fixed-frame period, \
+         the blade equations linearized about the trimmed periodic response in the modes about the mean \
+         deflected position (quasi-steady aerodynamics, as the paper), with the 3-state Pitt-Peters \
+         inflow (docs/stability.md). In parentheses the change against the comparison blade at the same \
+         advance ratio; the last column says whether our numbers follow the paper's trend.\n\n| blade |",
+    );
+    for mu in MU {
+        let _ = write!(out, " mu = {mu:.2} |");
+    }
+    out += " the paper | trend reproduced |\n|---|";
+    out += &"---|".repeat(MU.len() + 2);
+    out += "\n";
+    let mut failures = Vec::new();
+    for (b, (name, reference, trend)) in BLADES.iter().enumerate() {
+        let _ = write!(out, "| {name} |");
+        let reference = index(reference);
+        let mut changes = Vec::new();
+        for m in 0..MU.len() {
+            match (decay(b, m), reference.and_then(|r| decay(r, m))) {
+                (Some(d), Some(base)) => {
+                    let change = 100.0 * (d / base - 1.0);
+                    changes.push(change);
+                    let _ = write!(out, " {d:.3} ({change:+.0}%) |");
+                }
+                (Some(d), None) => {
+                    let _ = write!(out, " {d:.3} |");
+                }
+                (None, _) => {
+                    out += " no result |";
+                    if let Err(e) = &results[b * MU.len() + m] {
+                        failures.push(format!("{name} at mu = {:.2}: {}", MU[m], e.chars().take(200).collect::<String>()));
+                    }
+                }
+            }
+        }
+        let reproduced = match (*name, changes.len() == MU.len()) {
+            (_, false) if reference.is_some() => "incomplete",
+            ("symmetric_a", _) => yes_no(changes[0] > 0.0 && changes[MU.len() - 1] < 0.0),
+            ("symmetric_b" | "antisymmetric", _) => yes_no(changes.iter().all(|c| *c < 0.0)),
+            ("symmetric_c", _) => yes_no(changes.iter().all(|c| *c > 100.0)),
+            _ => "",
+        };
+        let _ = writeln!(out, " {trend} | {reproduced} |");
+    }
+    for f in &failures {
+        let _ = writeln!(out, "\n- {f}");
+    }
+    out += "\nSymmetric A's pitch-flap coupling stiffens the blade in torsion under flap bending; the \
+            paper finds its lag damping above the baseline's in hover and below it at high speed. Ours \
+            stays above (see docs/stability.md for what was checked).\n\n";
+    Ok(out)
+}
+
+fn yes_no(ok: bool) -> &'static str {
+    if ok { "yes" } else { "no" }
+}
