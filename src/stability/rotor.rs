@@ -42,7 +42,7 @@ pub struct RotorOptions {
 
 impl Default for RotorOptions {
     fn default() -> Self {
-        Self { samples: 48, dynamic_inflow: true, floquet: FloquetOptions { segments: 1, initial_steps: 32, max_steps: 1 << 12, tolerance: 1e-6 } }
+        Self { samples: 32, dynamic_inflow: true, floquet: FloquetOptions { segments: 1, initial_steps: 32, max_steps: 1 << 12, tolerance: 1e-6 } }
     }
 }
 

@@ -57,11 +57,12 @@ pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
     for (b, (name, reference, trend)) in BLADES.iter().enumerate() {
         let _ = write!(out, "| {name} |");
         let reference = index(reference);
+        let change_at = |m: usize| decay(b, m).zip(reference.and_then(|r| decay(r, m))).map(|(d, base)| 100.0 * (d / base - 1.0));
         let mut changes = Vec::new();
         for m in 0..MU.len() {
             match (decay(b, m), reference.and_then(|r| decay(r, m))) {
-                (Some(d), Some(base)) => {
-                    let change = 100.0 * (d / base - 1.0);
+                (Some(d), Some(_)) => {
+                    let change = change_at(m).unwrap_or(0.0);
                     changes.push(change);
                     let _ = write!(out, " {d:.3} ({change:+.0}%) |");
                 }
@@ -71,26 +72,32 @@ pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
                 (None, _) => {
                     out += " no result |";
                     if let Err(e) = &results[b * MU.len() + m] {
-                        failures.push(format!("{name} at mu = {:.2}: {}", MU[m], e.chars().take(200).collect::<String>()));
+                        failures.push(format!("{name} at mu = {:.2}: {}", MU[m], e.chars().take(90).collect::<String>()));
                     }
                 }
             }
         }
-        let reproduced = match (*name, changes.len() == MU.len()) {
-            (_, false) if reference.is_some() => "incomplete",
-            ("symmetric_a", _) => yes_no(changes[0] > 0.0 && changes[MU.len() - 1] < 0.0),
-            ("symmetric_b" | "antisymmetric", _) => yes_no(changes.iter().all(|c| *c < 0.0)),
-            ("symmetric_c", _) => yes_no(changes.iter().all(|c| *c > 100.0)),
-            _ => "",
+        let verdict = match *name {
+            _ if reference.is_none() => String::new(),
+            "symmetric_a" => match (change_at(0), change_at(MU.len() - 1)) {
+                (Some(hover), Some(fast)) => yes_no(hover > 0.0 && fast < 0.0).to_string(),
+                _ => "no result".into(),
+            },
+            "symmetric_c" => yes_no(changes.iter().all(|c| *c > 100.0)).to_string(),
+            _ => yes_no(changes.iter().all(|c| *c < 0.0)).to_string(),
         };
+        let reproduced = if reference.is_some() && changes.len() < MU.len() { format!("{verdict} ({} of {} points)", changes.len(), MU.len()) } else { verdict };
         let _ = writeln!(out, " {trend} | {reproduced} |");
     }
     for f in &failures {
         let _ = writeln!(out, "\n- {f}");
     }
-    out += "\nSymmetric A's pitch-flap coupling stiffens the blade in torsion under flap bending; the \
-            paper finds its lag damping above the baseline's in hover and below it at high speed. Ours \
-            stays above (see docs/stability.md for what was checked).\n\n";
+    if !failures.is_empty() {
+        out += "\nA missing point is a trim that did not converge (section 3).\n";
+    }
+    out += "\nSymmetric A: the paper finds its lag damping above the baseline's in hover and below it at \
+            high speed; ours is above everywhere, its advantage shrinking with speed. Not explained yet; \
+            docs/stability.md lists what was checked.\n\n";
     Ok(out)
 }
 
