@@ -30,10 +30,11 @@ fn stability(c: &mut Criterion) {
         let jobs: Vec<(&Case, f64)> = cases.iter().flat_map(|c| MU.iter().map(move |&mu| (c, mu))).collect();
         b.iter(|| {
             jobs.par_iter()
+                // A point whose trim does not converge (symmetric B at mu = 0.30) counts as None.
                 .map(|&(case, mu)| {
-                    let problem = TrimProblem::new(case, mu, 1.225, 8).unwrap();
-                    let trim = problem.solve(&options).unwrap();
-                    analyse(&problem, &trim, &rotor).unwrap().regressive_lag_decay()
+                    let problem = TrimProblem::new(case, mu, 1.225, 8).ok()?;
+                    let trim = problem.solve(&options).ok()?;
+                    analyse(&problem, &trim, &rotor).ok()?.regressive_lag_decay()
                 })
                 .collect::<Vec<_>>()
         })

@@ -42,7 +42,7 @@ fn bad_stability_input_fails_with_a_message() {
         (vec!["stability", "baseline", "--mu", "0:abc:0.1"], "`abc` is not a number"),
         (vec!["stability", "baseline", "--mu", "0.9"], "outside [0, 0.5]"),
         (vec!["stability", "baseline", "--mu", "0.3:0.1:0.1"], "start <= stop"),
-        (vec!["stability", "baseline", "--ct-sigma", "-1"], "--ct-sigma -1"),
+        (vec!["stability", "baseline", "--ct-sigma=-1"], "--ct-sigma -1"),
         (vec!["stability", "nope"], "nope"),
     ] {
         let out = flexrotor(&args);
