@@ -40,6 +40,8 @@ enum Command {
     Simulate(cli::simulate::SimulateArgs),
     /// Drive the model of a `simulate` log again and report the deviation per channel.
     Replay(cli::replay::ReplayArgs),
+    /// Whole-rotor Floquet stability about the trim (multiblade coordinates, dynamic inflow).
+    Stability(cli::stability::StabilityArgs),
 }
 
 fn main() -> ExitCode {
@@ -55,6 +57,7 @@ fn main() -> ExitCode {
         Command::SweepPlot(args) => cli::sweep::run_plot(&args),
         Command::Simulate(args) => cli::simulate::run(&args),
         Command::Replay(args) => cli::replay::run(&args),
+        Command::Stability(args) => cli::stability::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -6,8 +6,9 @@ pub mod modes;
 pub mod paper;
 pub mod replay;
 pub mod section;
-pub mod sweep;
 pub mod simulate;
+pub mod stability;
+pub mod sweep;
 pub mod trim;
 pub mod validate;
 

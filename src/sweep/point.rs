@@ -2,8 +2,8 @@
 //! stability about it, reduced to the output columns of [`OUTPUTS`].
 
 use crate::loads::harmonics::harmonic;
-use crate::stability::blade::blade_stability;
 use crate::stability::floquet::FloquetOptions;
+use crate::stability::rotor::{self, RotorOptions};
 use crate::trim::coupled::{TrimProblem, TrimSolution};
 use crate::trim::solver::NewtonOptions;
 
@@ -43,8 +43,9 @@ pub const OUTPUTS: [&str; 27] = [
     "stability_modes",
 ];
 
-/// Modes whose stability entries become columns, by their table label.
-const KEY_MODES: [(&str, &str); 3] = [("flap 1", "flap1"), ("lag 1", "lag1"), ("torsion 1", "torsion1")];
+/// Modes whose stability entries become columns, by their table label: the regressive flap and
+/// lag modes (the paper's Figs. 7 and 10 plot the regressive lag) and the collective torsion.
+const KEY_MODES: [(&str, &str); 3] = [("regressive flap 1", "flap1"), ("regressive lag 1", "lag1"), ("collective torsion 1", "torsion1")];
 
 /// Azimuths at which the hub loads are sampled for their harmonics.
 const HUB_SAMPLES: usize = 48;
@@ -62,20 +63,16 @@ pub struct StabilityEntry {
     pub damping_ratio: f64,
 }
 
-/// The stability table about a trim: the isolated-blade Floquet analysis in the rotating
-/// frame (`stability::blade`). The one place to switch to the whole-rotor table.
+/// The stability table about a trim: the whole-rotor Floquet analysis in multiblade
+/// coordinates with dynamic inflow (`stability::rotor`), fixed-frame frequencies.
 pub fn stability_table(problem: &TrimProblem, trim: &TrimSolution, tolerance: f64) -> Result<Vec<StabilityEntry>, String> {
-    let options = FloquetOptions { tolerance, initial_steps: 72, segments: 6, max_steps: 1 << 13 };
-    let (_, modes) = blade_stability(&problem.blade, &trim.operating, &trim.response, &options).map_err(|e| format!("stability: {e}"))?;
-    let omega = problem.flight.omega;
-    Ok(modes
+    let defaults = RotorOptions::default();
+    let options = RotorOptions { floquet: FloquetOptions { tolerance, ..defaults.floquet }, ..defaults };
+    let stability = rotor::analyse(problem, trim, &options).map_err(|e| format!("stability: {e}"))?;
+    Ok(stability
+        .entries
         .iter()
-        .map(|m| StabilityEntry {
-            label: format!("{} {}", m.label.name(), m.index),
-            decay_rate: m.decay_rate,
-            frequency_hz: m.frequency_per_rev * omega / std::f64::consts::TAU,
-            damping_ratio: m.damping_ratio,
-        })
+        .map(|e| StabilityEntry { label: e.label.clone(), decay_rate: -e.real, frequency_hz: e.frequency_hz, damping_ratio: e.damping_ratio })
         .collect())
 }
 
