@@ -70,40 +70,7 @@ pub fn trimmed_histories(name: &str, mu: f64, aero: AeroModel) -> Result<BladeHi
     Ok(BladeHistories::new(name, &problem, &s))
 }
 
-/// Tip deflections of one trimmed blade: `(psi deg, w/R, v/R, phi deg)` per sample.
-pub struct TipHistory {
-    /// Case name.
-    pub name: String,
-    /// The samples.
-    pub samples: Vec<[f64; 4]>,
-}
-
-/// Trims `name` at `mu` (quasi-steady, C_T/sigma = 0.07) and samples its tip deflections over
-/// one revolution.
-pub fn tip_history(name: &str, mu: f64) -> Result<TipHistory, String> {
-    let h = trimmed_histories(name, mu, AeroModel::QuasiSteady)?;
-    Ok(TipHistory { name: h.name, samples: h.tip })
-}
-
-/// Writes the histories as CSV (one row per azimuth and blade).
-pub fn write_csv(path: &Path, histories: &[TipHistory]) -> Result<(), Box<dyn std::error::Error>> {
-    let mut text = String::from("case,psi_deg,flap_over_R,lag_over_R,twist_deg\n");
-    for h in histories {
-        for s in &h.samples {
-            text += &format!("{},{:.1},{:.6e},{:.6e},{:.6e}\n", h.name, s[0], s[1], s[2], s[3]);
-        }
-    }
-    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))?;
-    Ok(())
-}
-
 /// Figs. 3, 8, 11: flap, lag and twist panels over azimuth for the given blades.
-pub fn draw(path: &Path, title: &str, histories: &[&TipHistory]) -> Result<(), Box<dyn std::error::Error>> {
-    let curves: Vec<(&str, &[[f64; 4]])> = histories.iter().map(|h| (h.name.as_str(), h.samples.as_slice())).collect();
-    draw_panels(path, title, &["tip flap w/R", "tip lag v/R (lead +)", "tip elastic twist (deg, nose up +)"], &curves)
-}
-
-/// Fig. 3 form from [`BladeHistories`].
 pub fn draw_tip(path: &Path, title: &str, blades: &[&BladeHistories]) -> Result<(), Box<dyn std::error::Error>> {
     let curves: Vec<(&str, &[[f64; 4]])> = blades.iter().map(|h| (h.name.as_str(), h.tip.as_slice())).collect();
     draw_panels(path, title, &["tip flap w/R", "tip lag v/R (lead +)", "tip elastic twist (deg, nose up +)"], &curves)

@@ -6,6 +6,9 @@ use std::path::{Path, PathBuf};
 use flexrotor::case::{BUILTIN_CASES, Case};
 use flexrotor::section::report::SectionReport;
 
+use flexrotor::trim::coupled::AeroModel;
+use rayon::prelude::*;
+
 use super::{CommandResult, figures, modes};
 
 /// Arguments of `flexrotor paper`.
@@ -48,33 +51,78 @@ fn fan_figure(out: &Path) -> Result<String, Box<dyn std::error::Error>> {
     Ok("## Fan diagram of the baseline blade\n\n![Fan diagram](fan_baseline.svg)\n\n".to_string())
 }
 
-/// Blades trimmed at mu = 0.35 for the tip-deflection figures.
+/// Blades trimmed at mu = 0.35 for the forward-flight figures.
 const FIGURE_BLADES: [&str; 6] = ["baseline", "symmetric_a", "symmetric_b", "symmetric_c", "antisymmetric", "baseline_twisted"];
 
-/// The paper's Figs. 3, 8 and 11 as SVG, their data as CSV, and the Markdown that shows them.
+/// The figures of one comparison: file prefix, title and the blades shown.
+type Comparison = (&'static str, &'static str, &'static [&'static str]);
+
+/// The paper's comparisons at mu = 0.35.
+const COMPARISONS: [Comparison; 3] = [
+    ("fig3_6", "baseline, symmetric A and B", &["baseline", "symmetric_a", "symmetric_b"]),
+    ("fig8_9", "baseline and symmetric C", &["baseline", "symmetric_c"]),
+    ("fig11_12", "antisymmetric and pretwisted baseline", &["antisymmetric", "baseline_twisted"]),
+];
+
+/// The paper's Figs. 3-6, 8, 9, 11 and 12 as SVG (tip deflections, root moments and shears, 4/rev
+/// hub loads), quasi-steady against Leishman-Beddoes for the baseline, their data as CSV, and the
+/// Markdown that shows them. The trims run on all cores.
 fn forward_flight_figures(out: &Path) -> Result<String, Box<dyn std::error::Error>> {
-    eprintln!("trimming {} blades at mu = 0.35 for the tip-deflection figures", FIGURE_BLADES.len());
-    let histories: Vec<Result<figures::TipHistory, String>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = FIGURE_BLADES.iter().map(|b| scope.spawn(move || figures::tip_history(b, 0.35))).collect();
-        handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("trim thread panicked".into()))).collect()
-    });
-    let histories = histories.into_iter().collect::<Result<Vec<_>, String>>()?;
-    figures::write_csv(&out.join("tip_deflections_mu035.csv"), &histories)?;
-    let pick = |names: &[&str]| names.iter().filter_map(|n| histories.iter().find(|h| h.name == *n)).collect::<Vec<_>>();
-    let plots = [
-        ("fig3_tip_deflections.svg", "Fig. 3: baseline, symmetric A and B, mu = 0.35", vec!["baseline", "symmetric_a", "symmetric_b"]),
-        ("fig8_tip_deflections.svg", "Fig. 8: baseline and symmetric C, mu = 0.35", vec!["baseline", "symmetric_c"]),
-        ("fig11_tip_deflections.svg", "Fig. 11: antisymmetric and pretwisted baseline, mu = 0.35", vec!["antisymmetric", "baseline_twisted"]),
-    ];
-    let mut md = String::from("## Tip deflections in forward flight (mu = 0.35, C_T/sigma = 0.069)\n\n");
-    for (file, title, names) in plots {
-        figures::draw(&out.join(file), title, &pick(&names))?;
-        md += &format!("![{title}]({file})\n\n");
+    eprintln!("trimming {} blades at mu = 0.35 (and the baseline with Leishman-Beddoes) for the figures", FIGURE_BLADES.len());
+    let jobs: Vec<(&str, AeroModel)> = FIGURE_BLADES.iter().map(|b| (*b, AeroModel::QuasiSteady)).chain([("baseline", AeroModel::LeishmanBeddoes)]).collect();
+    let histories = jobs.par_iter().map(|(b, aero)| figures::trimmed_histories(b, 0.35, *aero)).collect::<Result<Vec<_>, String>>()?;
+    let (quasi_steady, unsteady) = histories.split_at(FIGURE_BLADES.len());
+    write_csv(&out.join("forward_flight_mu035.csv"), quasi_steady)?;
+    let pick = |names: &[&str]| names.iter().filter_map(|n| quasi_steady.iter().find(|h| h.name == *n)).collect::<Vec<_>>();
+    let mut md = String::from("## Forward flight (mu = 0.35, C_T/sigma = 0.07, quasi-steady aerodynamics)\n\n");
+    for (prefix, title, names) in COMPARISONS {
+        let blades = pick(names);
+        let files = [("tip", "tip deflections"), ("root_moments", "root moments"), ("root_shears", "root shears"), ("hub_4p", "4/rev hub loads")];
+        for (i, (kind, what)) in files.iter().enumerate() {
+            let file = format!("{prefix}_{kind}.svg");
+            let heading = format!("{what}: {title}");
+            let path = out.join(&file);
+            match i {
+                0 => figures::draw_tip(&path, &heading, &blades)?,
+                1 => figures::draw_root_moments(&path, &heading, &blades)?,
+                2 => figures::draw_root_shears(&path, &heading, &blades)?,
+                _ => figures::draw_hub_bars(&path, &heading, &blades)?,
+            }
+            md += &format!("![{heading}]({file})\n\n");
+        }
     }
-    md += "Data: `tip_deflections_mu035.csv`. The paper prints these as figures without numbers; compare \
+    md += "Data: `forward_flight_mu035.csv`. The paper prints these as figures without numbers; compare \
            the trends (its text: torsion changed in magnitude and phase by the couplings, flap nearly \
-           unchanged).\n\n";
+           unchanged, root loads little changed).\n\n";
+    md += &unsteady_comparison(&quasi_steady[0], &unsteady[0]);
+    let pair = [&quasi_steady[0], &unsteady[0]];
+    figures::draw_hub_bars(&out.join("hub_4p_qs_vs_lb.svg"), "4/rev hub loads, baseline: quasi-steady and Leishman-Beddoes", &pair)?;
     Ok(md)
+}
+
+/// The baseline's 4/rev hub loads with quasi-steady and with Leishman-Beddoes aerodynamics.
+fn unsteady_comparison(quasi_steady: &figures::BladeHistories, unsteady: &figures::BladeHistories) -> String {
+    let mut md = String::from(
+        "### Quasi-steady against Leishman-Beddoes (baseline, mu = 0.35)\n\n4/rev hub loads over the steady \
+         vertical shear (forces) and torque (moments); the paper: up to about 30% higher with unsteady \
+         aerodynamics.\n\n| load | quasi-steady | Leishman-Beddoes | change |\n|---|---|---|---|\n",
+    );
+    for (i, name) in ["Fx", "Fy", "Fz", "Mx", "My", "Mz"].iter().enumerate() {
+        let (q, u) = (quasi_steady.hub_4_per_rev[i], unsteady.hub_4_per_rev[i]);
+        md += &format!("| {name} | {q:.4} | {u:.4} | {:+.0}% |\n", 100.0 * (u / q - 1.0));
+    }
+    md + "\n![4/rev hub loads, QS and LB](hub_4p_qs_vs_lb.svg)\n\n"
+}
+
+/// The sampled histories as CSV, one row per blade and azimuth (nondimensional as in the figures).
+fn write_csv(path: &Path, blades: &[figures::BladeHistories]) -> CommandResult {
+    let mut text = String::from("case,psi_deg,flap_over_R,lag_over_R,twist_deg,root_fx,root_fy,root_fz,root_mx,root_my,root_mz\n");
+    for b in blades {
+        for (t, r) in b.tip.iter().zip(&b.root) {
+            text += &format!("{},{:.1},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", b.name, t[0], t[1], t[2], t[3], r[1], r[2], r[3], r[4], r[5], r[6]);
+        }
+    }
+    write(path, &text)
 }
 
 fn write(path: &Path, text: &str) -> CommandResult {
