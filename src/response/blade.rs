@@ -131,6 +131,14 @@ impl Station {
     pub(crate) fn modal_values(&self, offset: &[f64; KINETIC_FIELDS], eta: &[f64]) -> [f64; KINETIC_FIELDS] {
         std::array::from_fn(|r| offset[r] + eta.iter().enumerate().map(|(k, e)| self.modal[(r, k)] * e).sum::<f64>())
     }
+
+    /// Adds `scale` times the modal projection `modal^T p` of the distributed load `p` (per
+    /// field `[u_e, v, v_b', w, w_b', phi]`) to the modal forces `out`.
+    pub(crate) fn add_modal_load(&self, p: &[f64; KINETIC_FIELDS], scale: f64, out: &mut [f64]) {
+        for (k, fk) in out.iter_mut().enumerate() {
+            *fk += scale * (0..KINETIC_FIELDS).map(|r| self.modal[(r, k)] * p[r]).sum::<f64>();
+        }
+    }
 }
 
 /// A blade reduced to its rotating modes, with its aerodynamics.
@@ -209,17 +217,21 @@ impl ModalBlade {
     /// The modal structural forces `Phi^T R(q) + Omega Phi^T G Phi eta'` at azimuth `psi`
     /// and, if given, the Jacobian of `Phi^T R` (the modal tangent stiffness).
     fn structural_forces(&self, controls: &PitchControls, psi: f64, eta: &[f64], eta_psi: &[f64], stiffness: Option<&mut Mat<f64>>) -> Vec<f64> {
-        let pitch = controls.at(psi).0;
         let mut residual = vec![0.0; eta.len()];
-        self.residual.evaluate(eta, pitch, &mut residual, stiffness);
+        self.structural_forces_into(controls.at(psi).0, eta, eta_psi, &mut residual, stiffness);
+        residual
+    }
+
+    /// [`Self::structural_forces`] at rigid pitch `pitch` (rad), written into `out`.
+    pub(crate) fn structural_forces_into(&self, pitch: f64, eta: &[f64], eta_psi: &[f64], out: &mut [f64], stiffness: Option<&mut Mat<f64>>) {
+        self.residual.evaluate(eta, pitch, out, stiffness);
         let omega = self.beam.omega;
         let weights = std::iter::once(1.0).chain(eta.iter().copied()).chain(std::iter::once(pitch - self.beam.collective));
         for (g, w) in self.modal_gyroscopic.iter().zip(weights) {
-            for (i, r) in residual.iter_mut().enumerate() {
+            for (i, r) in out.iter_mut().enumerate() {
                 *r += omega * w * (0..eta_psi.len()).map(|j| g[(i, j)] * eta_psi[j]).sum::<f64>();
             }
         }
-        residual
     }
 
     /// The modal aerodynamic forces `Phi^T Q_aero` at modal state `eta` with time rates
@@ -230,10 +242,7 @@ impl ModalBlade {
             let x = st.modal_values(st.reference(), eta);
             let x_t = st.modal_values(&[0.0; KINETIC_FIELDS], eta_t);
             let (loads, _) = self.loads_from_fields(st, op, psi, &x, &x_t);
-            let p = [loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment];
-            for (k, fk) in f.iter_mut().enumerate() {
-                *fk += st.weight * (0..KINETIC_FIELDS).map(|r| st.modal[(r, k)] * p[r]).sum::<f64>();
-            }
+            st.add_modal_load(&[loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment], st.weight, &mut f);
         }
         f
     }

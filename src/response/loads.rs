@@ -16,6 +16,7 @@ use nalgebra::Vector3;
 
 use super::blade::{ModalBlade, Operating, Station};
 use super::fet::{PeriodicResponse, SecondOrderSystem};
+use crate::aero::SectionLoads;
 use crate::beam::element::KINETIC_FIELDS;
 use crate::loads::hub::{self, BladeRootLoads, HubLoads};
 
@@ -58,45 +59,59 @@ impl ModalBlade {
         self.root_loads_from_fields(op, psi, |st| [st.values(&state.q), st.values(&state.q_t), st.values(&state.q_tt)]).0
     }
 
-    /// [`Self::root_loads`] of the modal state `eta` with time rates `eta_t` and accelerations
-    /// `eta_tt`, from the stations' modal fields, and their aerodynamic part alone.
-    pub fn modal_root_loads(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], eta_tt: &[f64]) -> (BladeRootLoads, BladeRootLoads) {
-        let zero = [0.0; KINETIC_FIELDS];
-        self.root_loads_from_fields(op, psi, |st| [st.modal_values(st.reference(), eta), st.modal_values(&zero, eta_t), st.modal_values(&zero, eta_tt)])
-    }
-
     /// Root loads by force summation from the fields `[u_e, v, v_b', w, w_b', phi]` of the
     /// displacements, rates and accelerations at each station: (all loads, the aerodynamic part).
     fn root_loads_from_fields(&self, op: &Operating, psi: f64, fields: impl Fn(&Station) -> [[f64; KINETIC_FIELDS]; 3]) -> (BladeRootLoads, BladeRootLoads) {
-        let omega = self.beam.omega;
-        let root = Vector3::new(self.beam.hub_length, 0.0, 0.0);
-        let (pitch, _, pitch_psipsi) = op.controls.at(psi);
         let (mut total, mut aerodynamic) = (BladeRootLoads::default(), BladeRootLoads::default());
         for st in &self.stations {
             let [x_q, x_t, x_tt] = fields(st);
-            let (u, v, w, phi) = (x_q[0], x_q[1], x_q[3], x_q[5]);
-            let (u_t, v_t) = (x_t[0], x_t[1]);
-            let section = &self.beam.sections[st.element];
-            let m = section.inertia.mass_per_length;
-            let x = st.radius + u;
-            let a = Vector3::new(
-                x_tt[0] - 2.0 * omega * v_t - omega * omega * x,
-                x_tt[1] + 2.0 * omega * u_t - omega * omega * v,
-                x_tt[3],
-            );
             let (aero, _) = self.loads_from_fields(st, op, psi, &x_q, &x_t);
-            let p = aero.force - m * a;
-            let theta = pitch + self.beam.pretwist * (st.radius / self.beam.radius - 0.75) + phi;
-            let (km1, km2) = (section.inertia.km1, section.inertia.km2);
-            let theta_tt = omega * omega * pitch_psipsi + x_tt[5];
-            let torsion = aero.moment - m * (km1 * km1 + km2 * km2) * theta_tt - m * omega * omega * (km2 * km2 - km1 * km1) * theta.sin() * theta.cos();
-            let arm = Vector3::new(x, v, w) - root;
-            total.force += st.weight * p;
-            total.moment += st.weight * (arm.cross(&p) + Vector3::new(torsion, 0.0, 0.0));
-            aerodynamic.force += st.weight * aero.force;
-            aerodynamic.moment += st.weight * (arm.cross(&aero.force) + Vector3::new(aero.moment, 0.0, 0.0));
+            let (rest, aero_part) = self.station_root_loads(st, op, psi, &aero, &x_q, &x_t);
+            let accelerated = self.station_acceleration_root_loads(st, &x_q, &x_tt);
+            total.force += rest.force + accelerated.force;
+            total.moment += rest.moment + accelerated.moment;
+            aerodynamic.force += aero_part.force;
+            aerodynamic.moment += aero_part.moment;
         }
         (total, aerodynamic)
+    }
+
+    /// One station's share of the root loads (weighted, about the elastic root) with the
+    /// section loads `aero` at fields `x_q` and rates `x_t`, but for the inertia of the elastic
+    /// accelerations ([`Self::station_acceleration_root_loads`]): (loads, the aerodynamic part).
+    pub(crate) fn station_root_loads(&self, st: &Station, op: &Operating, psi: f64, aero: &SectionLoads, x_q: &[f64; KINETIC_FIELDS], x_t: &[f64; KINETIC_FIELDS]) -> (BladeRootLoads, BladeRootLoads) {
+        let omega = self.beam.omega;
+        let (pitch, _, pitch_psipsi) = op.controls.at(psi);
+        let (u, v, phi) = (x_q[0], x_q[1], x_q[5]);
+        let (u_t, v_t) = (x_t[0], x_t[1]);
+        let section = &self.beam.sections[st.element];
+        let m = section.inertia.mass_per_length;
+        let x = st.radius + u;
+        let a = Vector3::new(-2.0 * omega * v_t - omega * omega * x, 2.0 * omega * u_t - omega * omega * v, 0.0);
+        let p = aero.force - m * a;
+        let theta = pitch + self.beam.pretwist * (st.radius / self.beam.radius - 0.75) + phi;
+        let (km1, km2) = (section.inertia.km1, section.inertia.km2);
+        let torsion = aero.moment - m * (km1 * km1 + km2 * km2) * omega * omega * pitch_psipsi - m * omega * omega * (km2 * km2 - km1 * km1) * theta.sin() * theta.cos();
+        let arm = self.arm(st, x_q);
+        let total = BladeRootLoads { force: st.weight * p, moment: st.weight * (arm.cross(&p) + Vector3::new(torsion, 0.0, 0.0)) };
+        let aerodynamic = BladeRootLoads { force: st.weight * aero.force, moment: st.weight * (arm.cross(&aero.force) + Vector3::new(aero.moment, 0.0, 0.0)) };
+        (total, aerodynamic)
+    }
+
+    /// One station's share of the root loads from the inertia of the elastic accelerations
+    /// `x_tt` (weighted, about the elastic root, fields `x_q`).
+    pub(crate) fn station_acceleration_root_loads(&self, st: &Station, x_q: &[f64; KINETIC_FIELDS], x_tt: &[f64; KINETIC_FIELDS]) -> BladeRootLoads {
+        let section = &self.beam.sections[st.element];
+        let m = section.inertia.mass_per_length;
+        let (km1, km2) = (section.inertia.km1, section.inertia.km2);
+        let p = -m * Vector3::new(x_tt[0], x_tt[1], x_tt[3]);
+        let torsion = -m * (km1 * km1 + km2 * km2) * x_tt[5];
+        BladeRootLoads { force: st.weight * p, moment: st.weight * (self.arm(st, x_q).cross(&p) + Vector3::new(torsion, 0.0, 0.0)) }
+    }
+
+    /// The deformed position of a station with fields `x_q` relative to the elastic root.
+    fn arm(&self, st: &Station, x_q: &[f64; KINETIC_FIELDS]) -> Vector3<f64> {
+        Vector3::new(st.radius + x_q[0] - self.beam.hub_length, x_q[1], x_q[3])
     }
 
     /// Hub loads in H at the hub centre of `blades` identical blades, the reference blade at

@@ -49,9 +49,10 @@ pub(crate) struct ModalResidual {
     monomials: Vec<Vec<usize>>,
     /// Per harmonic: coefficients, modes by monomials.
     coefficients: Vec<Mat<f64>>,
-    /// The same, row-major per harmonic (`[harmonic][mode * monomials + monomial]`), for the
-    /// residual alone.
-    rows: Vec<Vec<f64>>,
+    /// The same, flat by monomial, then harmonic, then mode (`[(monomial * HARMONICS +
+    /// harmonic) * modes + mode]`), for the residual alone: each monomial's value scales one
+    /// contiguous block.
+    terms: Vec<f64>,
 }
 
 impl ModalResidual {
@@ -77,8 +78,8 @@ impl ModalResidual {
                 c
             })
             .collect();
-        let rows = coefficients.iter().map(|c| (0..n).flat_map(|i| (0..c.ncols()).map(move |k| c[(i, k)])).collect()).collect();
-        Self { reference_pitch: beam.collective, monomials, coefficients, rows }
+        let terms = (0..monomials.len()).flat_map(|k| coefficients.iter().flat_map(move |c| (0..n).map(move |i| c[(i, k)]))).collect();
+        Self { reference_pitch: beam.collective, monomials, coefficients, terms }
     }
 
     /// Writes the modal residual at modal state `eta` and rigid pitch `pitch` into `out` and,
@@ -86,13 +87,18 @@ impl ModalResidual {
     pub(crate) fn evaluate(&self, eta: &[f64], pitch: f64, out: &mut [f64], jacobian: Option<&mut Mat<f64>>) {
         let h = harmonics(pitch - self.reference_pitch);
         let n = eta.len();
-        let values = monomial_values(eta);
         out.fill(0.0);
-        for (row, hj) in self.rows.iter().zip(h) {
-            for (o, coefficients) in out.iter_mut().zip(row.chunks_exact(values.len())) {
-                *o += hj * coefficients.iter().zip(&values).map(|(c, v)| c * v).sum::<f64>();
+        let mut blocks = self.terms.chunks_exact(HARMONICS * n);
+        let mut add = |value: f64| {
+            let block = blocks.next().expect("one block of coefficients per monomial");
+            for (harmonic, hj) in block.chunks_exact(n).zip(h) {
+                let scale = hj * value;
+                for (o, c) in out.iter_mut().zip(harmonic) {
+                    *o += scale * c;
+                }
             }
-        }
+        };
+        for_each_monomial(eta, &mut add);
         if let Some(jac) = jacobian {
             let mut combined = Mat::<f64>::zeros(n, self.monomials.len());
             for (c, hj) in self.coefficients.iter().zip(h) {
@@ -111,22 +117,20 @@ impl ModalResidual {
     }
 }
 
-/// The values of the monomials of [`monomials`] at `eta`.
-fn monomial_values(eta: &[f64]) -> Vec<f64> {
+/// Calls `f` with the value at `eta` of each monomial of [`monomials`], in its order.
+fn for_each_monomial(eta: &[f64], mut f: impl FnMut(f64)) {
     let n = eta.len();
-    let mut out = Vec::with_capacity(1 + n + n * (n + 1) / 2 + n * (n + 1) * (n + 2) / 6);
-    out.push(1.0);
-    out.extend_from_slice(eta);
+    f(1.0);
+    eta.iter().for_each(|&e| f(e));
     for a in 0..n {
-        out.extend((a..n).map(|b| eta[a] * eta[b]));
+        (a..n).for_each(|b| f(eta[a] * eta[b]));
     }
     for a in 0..n {
         for b in a..n {
             let ab = eta[a] * eta[b];
-            out.extend((b..n).map(|c| ab * eta[c]));
+            (b..n).for_each(|c| f(ab * eta[c]));
         }
     }
-    out
 }
 
 /// `[1, cos delta, sin delta, cos 2 delta, sin 2 delta]`.

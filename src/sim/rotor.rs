@@ -13,6 +13,7 @@ use crate::case::Case;
 use crate::inflow::{DreesInflow, PittPetersInput, PittPetersState, pitt_peters};
 use crate::loads::hub::{self, BladeRootLoads, HubLoads};
 use crate::response::blade::{InflowField, ModalBlade, Operating, PitchControls};
+use crate::beam::element::KINETIC_FIELDS;
 use crate::response::fet::SecondOrderSystem;
 use crate::trim::coupled::{TrimProblem, TrimSolution};
 
@@ -56,13 +57,34 @@ pub struct Rotor {
     /// `[blade 1: eta, eta_t, blade 2: ..., lambda0, lambda1s, lambda1c, psi]`.
     x: Vec<f64>,
     rk4: Rk4,
+    scratch: Scratch,
 }
 
-/// Everything the derivatives give at one state: per blade the modal accelerations (1/s^2),
-/// the hub loads of all blades and the inflow rates (1/s).
+/// Work vectors of one evaluation, kept between steps to avoid allocation; every evaluation
+/// overwrites them, so they carry no state.
+#[derive(Clone, Debug, Default)]
+struct Scratch {
+    /// One blade's modal forces (N m per unit modal coordinate).
+    forces: Vec<f64>,
+    /// One blade's modal rates over Omega, `d eta / d psi`.
+    rates: Vec<f64>,
+    /// Every blade's modal accelerations (1/s^2), as in the state.
+    accelerations: Vec<f64>,
+}
+
+impl Scratch {
+    fn sized(&mut self, modes: usize, blades: usize) -> &mut Self {
+        self.forces.resize(modes, 0.0);
+        self.rates.resize(modes, 0.0);
+        self.accelerations.resize(modes * blades, 0.0);
+        self
+    }
+}
+
+/// What the derivatives give at one state besides the modal accelerations: the hub loads of
+/// all blades, if asked for, and the inflow rates (1/s).
 struct Evaluation {
-    accelerations: Vec<Vec<f64>>,
-    hub: HubLoads,
+    hub: Option<HubLoads>,
     inflow_rate: [f64; 3],
 }
 
@@ -95,7 +117,7 @@ impl Rotor {
         let radius = blade.beam.radius;
         let force_scale = options.density * PI * radius * radius * (blade.beam.omega * radius).powi(2);
         let model = Model { blade, blades: trim.blades, mass_inverse, gyroscopic_flap, mass_moments, force_scale };
-        let mut rotor = Self { model: Arc::new(model), options: options.clone(), inputs: RotorInputs::default(), time: 0.0, x: Vec::new(), rk4: Rk4::default() };
+        let mut rotor = Self { model: Arc::new(model), options: options.clone(), inputs: RotorInputs::default(), time: 0.0, x: Vec::new(), rk4: Rk4::default(), scratch: Scratch::default() };
         rotor.start_from_rest();
         Ok(rotor)
     }
@@ -186,14 +208,14 @@ impl Rotor {
         let whole = (dt / h + 1e-9).floor();
         let rest = dt - whole * h;
         let steps = (0..whole as usize).map(|_| h).chain((rest.abs() > 1e-12 * h).then_some(rest));
-        let (mut rk4, mut x) = (std::mem::take(&mut self.rk4), std::mem::take(&mut self.x));
+        let (mut rk4, mut x, mut scratch) = (std::mem::take(&mut self.rk4), std::mem::take(&mut self.x), std::mem::take(&mut self.scratch));
         let mut t = self.time;
         let result = steps.into_iter().try_for_each(|step| {
-            let r = rk4.step(t, step, &mut x, |t, x, dx| self.evaluate_derivatives(t, x, dx));
+            let r = rk4.step(t, step, &mut x, |t, x, dx| self.evaluate_derivatives(t, x, dx, &mut scratch));
             t += step;
             r
         });
-        (self.rk4, self.x) = (rk4, x);
+        (self.rk4, self.x, self.scratch) = (rk4, x, scratch);
         result?;
         self.time += dt;
         Ok(())
@@ -202,9 +224,9 @@ impl Rotor {
     /// The outputs at the current time, state and inputs.
     pub fn outputs(&self) -> RotorOutputs {
         let model = &self.model;
-        let (hub, _) = match self.evaluate(&self.x) {
-            Ok(e) => (e.hub, e.inflow_rate),
-            Err(_) => (HubLoads { force: Vector3::repeat(f64::NAN), moment: Vector3::repeat(f64::NAN) }, [f64::NAN; 3]),
+        let hub = match self.evaluate(&self.x, &mut Scratch::default(), true) {
+            Ok(Evaluation { hub: Some(hub), .. }) => hub,
+            _ => HubLoads { force: Vector3::repeat(f64::NAN), moment: Vector3::repeat(f64::NAN) },
         };
         let n = model.blade.mode_count();
         let psi = self.x[self.inflow_offset() + 3];
@@ -266,7 +288,7 @@ impl Rotor {
     /// Writes `dx/dt` at the current time, state and inputs into `out` (length
     /// [`Self::state_len`]); all NaN where the model is outside its domain.
     pub fn derivatives(&self, out: &mut [f64]) {
-        if self.evaluate_derivatives(self.time, &self.x, out).is_err() {
+        if self.evaluate_derivatives(self.time, &self.x, out, &mut Scratch::default()).is_err() {
             out.fill(f64::NAN);
         }
     }
@@ -339,10 +361,10 @@ impl Rotor {
     }
 
     /// The state derivative, or why the model cannot give it.
-    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64]) -> Result<(), SimError> {
-        let e = self.evaluate(x).map_err(|reason| SimError::Evaluation { time, reason })?;
+    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64], scratch: &mut Scratch) -> Result<(), SimError> {
+        let e = self.evaluate(x, scratch, false).map_err(|reason| SimError::Evaluation { time, reason })?;
         let n = self.model.blade.mode_count();
-        for (m, accel) in e.accelerations.iter().enumerate() {
+        for (m, accel) in scratch.accelerations.chunks_exact(n).enumerate() {
             let o = 2 * n * m;
             out[o..o + n].copy_from_slice(&x[o + n..o + 2 * n]);
             out[o + n..o + 2 * n].copy_from_slice(accel);
@@ -353,48 +375,66 @@ impl Rotor {
         Ok(())
     }
 
-    /// Modal accelerations of every blade, hub loads and inflow rates at state `x`.
-    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, String> {
+    /// Modal accelerations of every blade (into `scratch.accelerations`), the inflow rates and,
+    /// if `with_hub`, the hub loads at state `x`. One pass over the aerodynamic stations gives
+    /// each blade's modal aerodynamic forces and the aerodynamic root loads that drive the
+    /// inflow; the total root loads take a second, aerodynamics-free pass for the inertia of
+    /// the accelerations, only when asked for.
+    fn evaluate(&self, x: &[f64], scratch: &mut Scratch, with_hub: bool) -> Result<Evaluation, String> {
         let model = &self.model;
         let blade = &model.blade;
         let n = blade.mode_count();
         let omega = model.omega();
         let inflow = self.inflow_state(x);
         let op = self.operating(&inflow)?;
-        let problem = blade.problem(&op);
         let psi = x[self.inflow_offset() + 3];
         let (mut hub, mut aerodynamic) = (HubLoads::default(), HubLoads::default());
-        let mut accelerations = Vec::with_capacity(model.blades);
-        let mut f = vec![0.0; n];
-        for m in 0..model.blades {
+        let Scratch { forces, rates, accelerations } = scratch.sized(n, model.blades);
+        for (m, accel) in accelerations.chunks_exact_mut(n).enumerate() {
             let psi_m = self.azimuth_of(psi, m);
             let o = 2 * n * m;
             let (eta, eta_t) = (&x[o..o + n], &x[o + n..o + 2 * n]);
-            let eta_psi: Vec<f64> = eta_t.iter().map(|v| v / omega).collect();
-            problem.force(psi_m, eta, &eta_psi, &mut f);
+            for (r, v) in rates.iter_mut().zip(eta_t) {
+                *r = v / omega;
+            }
+            blade.structural_forces_into(op.controls.at(psi_m).0, eta, rates, forces, None);
+            let (mut root, mut root_aerodynamic) = (BladeRootLoads::default(), BladeRootLoads::default());
+            for st in &blade.stations {
+                let x_q = st.modal_values(st.reference(), eta);
+                let x_t = st.modal_values(&[0.0; KINETIC_FIELDS], eta_t);
+                let (loads, _) = blade.loads_from_fields(st, &op, psi_m, &x_q, &x_t);
+                st.add_modal_load(&[loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment], -st.weight, forces);
+                let (rest, aero_part) = blade.station_root_loads(st, &op, psi_m, &loads, &x_q, &x_t);
+                root = add_root(root, rest);
+                root_aerodynamic = add_root(root_aerodynamic, aero_part);
+            }
             let hub_rate = self.hub_rate_along(psi_m);
             for k in 0..n {
-                f[k] += 2.0 * hub_rate * model.gyroscopic_flap[k] / omega;
+                forces[k] = forces[k] / (omega * omega) + 2.0 * hub_rate * model.gyroscopic_flap[k] / omega;
             }
-            let accel: Vec<f64> = (0..n).map(|i| -omega * omega * (0..n).map(|j| model.mass_inverse[(i, j)] * f[j]).sum::<f64>()).collect();
-            let (root, root_aerodynamic) = self.root_loads(&op, psi_m, eta, eta_t, &accel);
-            hub = hub + hub::blade_contribution(&root, psi_m, blade.beam.precone, blade.beam.hub_length);
+            for (i, a) in accel.iter_mut().enumerate() {
+                *a = -omega * omega * (0..n).map(|j| model.mass_inverse[(i, j)] * forces[j]).sum::<f64>();
+            }
             aerodynamic = aerodynamic + hub::blade_contribution(&root_aerodynamic, psi_m, blade.beam.precone, blade.beam.hub_length);
-            accelerations.push(accel);
+            if with_hub {
+                for st in &blade.stations {
+                    let x_q = st.modal_values(st.reference(), eta);
+                    root = add_root(root, blade.station_acceleration_root_loads(st, &x_q, &st.modal_values(&[0.0; KINETIC_FIELDS], accel)));
+                }
+                hub = hub + hub::blade_contribution(&self.with_hub_rate_inertia(root, psi_m), psi_m, blade.beam.precone, blade.beam.hub_length);
+            }
         }
         let inflow_rate = self.inflow_rate(&inflow, &aerodynamic)?;
-        Ok(Evaluation { accelerations, hub, inflow_rate })
+        Ok(Evaluation { hub: with_hub.then_some(hub), inflow_rate })
     }
 
-    /// Root loads of one blade by force summation, with the inertia load of the hub rates, and
-    /// their aerodynamic part.
-    fn root_loads(&self, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], eta_tt: &[f64]) -> (BladeRootLoads, BladeRootLoads) {
-        let (mut loads, aerodynamic) = self.model.blade.modal_root_loads(op, psi, eta, eta_t, eta_tt);
+    /// Root loads of one blade with the inertia load of the hub rates added.
+    fn with_hub_rate_inertia(&self, mut loads: BladeRootLoads, psi: f64) -> BladeRootLoads {
         let (first, second) = self.model.mass_moments;
         let scale = 2.0 * self.model.omega() * self.hub_rate_along(psi);
         loads.force.z -= scale * first;
         loads.moment.y += scale * second;
-        (loads, aerodynamic)
+        loads
     }
 
     /// `dlambda/dt`: Pitt-Peters driven by the aerodynamic thrust and moments at the hub
@@ -424,6 +464,11 @@ impl Rotor {
             }
         }
     }
+}
+
+/// The sum of two blades' or stations' root loads.
+fn add_root(a: BladeRootLoads, b: BladeRootLoads) -> BladeRootLoads {
+    BladeRootLoads { force: a.force + b.force, moment: a.moment + b.moment }
 }
 
 /// A flight condition for reading the constant modal mass.
