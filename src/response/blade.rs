@@ -129,14 +129,20 @@ impl Station {
 
     /// The fields of a state whose fields are `offset` plus those of `Phi eta`.
     pub(crate) fn modal_values(&self, offset: &[f64; KINETIC_FIELDS], eta: &[f64]) -> [f64; KINETIC_FIELDS] {
-        std::array::from_fn(|r| offset[r] + eta.iter().enumerate().map(|(k, e)| self.modal[(r, k)] * e).sum::<f64>())
+        let mut out = *offset;
+        for (k, e) in eta.iter().enumerate() {
+            for (o, m) in out.iter_mut().zip(self.modal.col_as_slice(k)) {
+                *o += m * e;
+            }
+        }
+        out
     }
 
     /// Adds `scale` times the modal projection `modal^T p` of the distributed load `p` (per
     /// field `[u_e, v, v_b', w, w_b', phi]`) to the modal forces `out`.
     pub(crate) fn add_modal_load(&self, p: &[f64; KINETIC_FIELDS], scale: f64, out: &mut [f64]) {
         for (k, fk) in out.iter_mut().enumerate() {
-            *fk += scale * (0..KINETIC_FIELDS).map(|r| self.modal[(r, k)] * p[r]).sum::<f64>();
+            *fk += scale * self.modal.col_as_slice(k).iter().zip(p).map(|(m, p)| m * p).sum::<f64>();
         }
     }
 }

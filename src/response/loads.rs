@@ -62,11 +62,12 @@ impl ModalBlade {
     /// Root loads by force summation from the fields `[u_e, v, v_b', w, w_b', phi]` of the
     /// displacements, rates and accelerations at each station: (all loads, the aerodynamic part).
     fn root_loads_from_fields(&self, op: &Operating, psi: f64, fields: impl Fn(&Station) -> [[f64; KINETIC_FIELDS]; 3]) -> (BladeRootLoads, BladeRootLoads) {
+        let (pitch, _, pitch_psipsi) = op.controls.at(psi);
         let (mut total, mut aerodynamic) = (BladeRootLoads::default(), BladeRootLoads::default());
         for st in &self.stations {
             let [x_q, x_t, x_tt] = fields(st);
             let (aero, _) = self.loads_from_fields(st, op, psi, &x_q, &x_t);
-            let (rest, aero_part) = self.station_root_loads(st, op, psi, &aero, &x_q, &x_t);
+            let (rest, aero_part) = self.station_root_loads(st, (pitch, pitch_psipsi), &aero, &x_q, &x_t);
             let accelerated = self.station_acceleration_root_loads(st, &x_q, &x_tt);
             total.force += rest.force + accelerated.force;
             total.moment += rest.moment + accelerated.moment;
@@ -79,9 +80,10 @@ impl ModalBlade {
     /// One station's share of the root loads (weighted, about the elastic root) with the
     /// section loads `aero` at fields `x_q` and rates `x_t`, but for the inertia of the elastic
     /// accelerations ([`Self::station_acceleration_root_loads`]): (loads, the aerodynamic part).
-    pub(crate) fn station_root_loads(&self, st: &Station, op: &Operating, psi: f64, aero: &SectionLoads, x_q: &[f64; KINETIC_FIELDS], x_t: &[f64; KINETIC_FIELDS]) -> (BladeRootLoads, BladeRootLoads) {
+    /// `pitch` and `pitch_psipsi` are the rigid pitch and its second azimuth derivative
+    /// ([`super::blade::PitchControls::at`]).
+    pub(crate) fn station_root_loads(&self, st: &Station, (pitch, pitch_psipsi): (f64, f64), aero: &SectionLoads, x_q: &[f64; KINETIC_FIELDS], x_t: &[f64; KINETIC_FIELDS]) -> (BladeRootLoads, BladeRootLoads) {
         let omega = self.beam.omega;
-        let (pitch, _, pitch_psipsi) = op.controls.at(psi);
         let (u, v, phi) = (x_q[0], x_q[1], x_q[5]);
         let (u_t, v_t) = (x_t[0], x_t[1]);
         let section = &self.beam.sections[st.element];

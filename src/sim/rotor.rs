@@ -397,14 +397,15 @@ impl Rotor {
             for (r, v) in rates.iter_mut().zip(eta_t) {
                 *r = v / omega;
             }
-            blade.structural_forces_into(op.controls.at(psi_m).0, eta, rates, forces, None);
+            let (pitch, _, pitch_psipsi) = op.controls.at(psi_m);
+            blade.structural_forces_into(pitch, eta, rates, forces, None);
             let (mut root, mut root_aerodynamic) = (BladeRootLoads::default(), BladeRootLoads::default());
             for st in &blade.stations {
                 let x_q = st.modal_values(st.reference(), eta);
                 let x_t = st.modal_values(&[0.0; KINETIC_FIELDS], eta_t);
                 let (loads, _) = blade.loads_from_fields(st, &op, psi_m, &x_q, &x_t);
                 st.add_modal_load(&[loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment], -st.weight, forces);
-                let (rest, aero_part) = blade.station_root_loads(st, &op, psi_m, &loads, &x_q, &x_t);
+                let (rest, aero_part) = blade.station_root_loads(st, (pitch, pitch_psipsi), &loads, &x_q, &x_t);
                 root = add_root(root, rest);
                 root_aerodynamic = add_root(root_aerodynamic, aero_part);
             }
