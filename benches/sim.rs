@@ -1,5 +1,5 @@
 //! The time-marching rotor: one revolution of the paper's baseline (8 modes, quasi-steady aero,
-//! Pitt-Peters inflow, 4 blades, the default 2.5 deg azimuth step) from its mu = 0.35 trim,
+//! Pitt-Peters inflow, 4 blades, the default azimuth step) from its mu = 0.35 trim,
 //! without and with MCAP logging at the CLI's default interval (0.01 s), single thread. The
 //! real-time factor (simulated seconds per wall second) is one revolution's period (0.157 s)
 //! over the time per iteration; it is also printed from a timed 5-revolution run.

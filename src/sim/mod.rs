@@ -55,14 +55,15 @@ pub struct SimOptions {
 }
 
 impl Default for SimOptions {
-    /// 8 modes, quasi-steady aero, Pitt-Peters inflow, a 2.5 deg step (docs/sim.md, "Step"),
-    /// sea-level density 1.225 kg/m^3, the case's rotor speed.
+    /// 8 modes, quasi-steady aero, Pitt-Peters inflow, a 5 deg step (docs/sim.md, "Integrator
+    /// and step": within 0.44% of the converged outputs), sea-level density 1.225 kg/m^3, the
+    /// case's rotor speed.
     fn default() -> Self {
         Self {
             modes: 8,
             aero: AeroModel::QuasiSteady,
             inflow: InflowModel::PittPeters,
-            azimuth_step: 2.5f64.to_radians(),
+            azimuth_step: 5f64.to_radians(),
             density: 1.225,
             omega: None,
         }
