@@ -53,7 +53,7 @@
       <Integer min="1" max="10" start="8"/>
     </ScalarVariable>
     <ScalarVariable name="azimuth_step" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Internal fixed integration step as an azimuth increment">
-      <Real unit="rad" displayUnit="deg" min="0.0001" max="0.2" start="0.04363323129985824"/>
+      <Real unit="rad" displayUnit="deg" min="0.0001" max="0.2" start="0.08726646259971647"/>
     </ScalarVariable>
     <ScalarVariable name="rho" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Air density">
       <Real unit="kg/m3" min="0.01" max="2" start="1.225"/>

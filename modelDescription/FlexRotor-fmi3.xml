@@ -55,7 +55,7 @@
     <Int32 name="aero" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="Section aerodynamics: 1 = quasi-steady, 2 = Leishman-Beddoes" min="1" max="2" start="1"/>
     <Int32 name="inflow" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="Inflow: 1 = Drees (momentum mean), 2 = Pitt-Peters dynamic inflow" min="1" max="2" start="2"/>
     <Int32 name="n_modes" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Coupled blade modes kept (the paper: 8)" min="1" max="10" start="8"/>
-    <Float64 name="azimuth_step" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Internal fixed integration step as an azimuth increment" declaredType="Angle" min="0.0001" max="0.2" start="0.04363323129985824"/>
+    <Float64 name="azimuth_step" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Internal fixed integration step as an azimuth increment" declaredType="Angle" min="0.0001" max="0.2" start="0.08726646259971647"/>
     <Float64 name="rho" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Air density" declaredType="Density" min="0.01" max="2" start="1.225"/>
     <Float64 name="omega" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Rotor speed; 0 takes the case's" declaredType="AngularVelocity" min="0" max="1000" start="0"/>
     <String name="log_file" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="MCAP time-history log path; empty: no log (not yet supported)">

@@ -72,7 +72,7 @@ fn cosimulation_equals_the_library_marching() {
 }
 
 /// Model Exchange (CVode, relative tolerance 1e-10) against Co-Simulation (RK4 at a fixed
-/// azimuth step): two independent integrators of the same equations. At the default 2.5 deg
+/// azimuth step): two independent integrators of the same equations. At a 2.5 deg
 /// step they agree to 1e-5 of each signal's peak (measured: 2e-6 at most, on the inflow);
 /// halving the step from 5 deg cuts the hub-load and flap differences by more than 4
 /// (measured 10 to 14: RK4's fourth order, 16, less the ME integrator's own error), which

@@ -16,7 +16,7 @@ pub const MODEL_IDENTIFIER: &str = "FlexRotor";
 /// The FMI 2 `guid` and FMI 3 `instantiationToken`; changes whenever the variable table does.
 pub const INSTANTIATION_TOKEN: &str = "{208af16c-4206-4d0d-9626-67bff15cf52a}";
 /// `DefaultExperiment`: start, stop and communication step (s); about six revolutions of the
-/// paper's rotor at 40.1 rad/s, each step some five internal steps of 2.5 deg.
+/// paper's rotor at 40.1 rad/s, each step some two to three internal steps of 5 deg.
 pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 1.0, 0.005);
 /// Relative tolerance suggested to a Model Exchange integrator.
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;

@@ -173,7 +173,7 @@ pub const PARAMETERS: [Variable; 10] = [
         Kind::Integer { start: 8, min: 1, max: MAX_MODES as i32 },
         "Coupled blade modes kept (the paper: 8)",
     ),
-    parameter("azimuth_step", vr::AZIMUTH_STEP, real("rad", 2.5 * DEG, 1e-4, 0.2), "Internal fixed integration step as an azimuth increment"),
+    parameter("azimuth_step", vr::AZIMUTH_STEP, real("rad", flexrotor::sim::DEFAULT_AZIMUTH_STEP, 1e-4, 0.2), "Internal fixed integration step as an azimuth increment"),
     parameter("rho", vr::RHO, real("kg/m3", 1.225, 0.01, 2.0), "Air density"),
     parameter("omega", vr::OMEGA, real("rad/s", 0.0, 0.0, 1000.0), "Rotor speed; 0 takes the case's"),
     parameter("log_file", vr::LOG_FILE, Kind::String { start: Some("") }, "MCAP time-history log path; empty: no log (not yet supported)"),

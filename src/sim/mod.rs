@@ -54,6 +54,9 @@ pub struct SimOptions {
     pub omega: Option<f64>,
 }
 
+/// The default internal step, 5 deg of azimuth (docs/sim.md, "Integrator and step").
+pub const DEFAULT_AZIMUTH_STEP: f64 = 5.0 * std::f64::consts::PI / 180.0;
+
 impl Default for SimOptions {
     /// 8 modes, quasi-steady aero, Pitt-Peters inflow, a 5 deg step (docs/sim.md, "Integrator
     /// and step": within 0.44% of the converged outputs), sea-level density 1.225 kg/m^3, the
@@ -63,7 +66,7 @@ impl Default for SimOptions {
             modes: 8,
             aero: AeroModel::QuasiSteady,
             inflow: InflowModel::PittPeters,
-            azimuth_step: 5f64.to_radians(),
+            azimuth_step: DEFAULT_AZIMUTH_STEP,
             density: 1.225,
             omega: None,
         }
