@@ -16,7 +16,7 @@ fn log_run(steps: usize) -> Vec<u8> {
         let t = k as f64 * 0.0025;
         let azimuths: Vec<f64> = (0..4).map(|b| 40.0 * t + b as f64 * std::f64::consts::FRAC_PI_2).collect();
         let loads = HubLoads { fz: 2.0e4 + 300.0 * (160.0 * t).cos(), ..Default::default() };
-        logger.log(TOPIC_INPUTS, t, &Inputs { theta0: 0.1, omega: 40.0, ..Default::default() }).unwrap();
+        logger.log(TOPIC_INPUTS, t, &Inputs { rotor: flexrotor::sim::RotorInputs { theta0: 0.1, ..Default::default() }, omega: 40.0 }).unwrap();
         logger.log(TOPIC_HUB_LOADS, t, &loads).unwrap();
         logger.log(TOPIC_ROTOR, t, &RotorState { ct: 0.0065, ..Default::default() }).unwrap();
         logger.log(TOPIC_BLADES, t, &Blades { blade: azimuths.iter().map(|&p| blade(p)).collect() }).unwrap();

@@ -52,7 +52,7 @@ fn replay_reproduces_a_cli_log_bit_for_bit_and_python_reads_it() {
     let read = RunLog::open(&log).unwrap();
     assert_eq!(read.metadata().unwrap().options["start"], "trim");
     assert!(read.case_text().unwrap().contains("[rotor]"));
-    let theta: Vec<f64> = read.messages::<flexrotor::log::Inputs>(TOPIC_INPUTS).unwrap().map(|m| m.unwrap().message.theta0).collect();
+    let theta: Vec<f64> = read.messages::<flexrotor::log::Inputs>(TOPIC_INPUTS).unwrap().map(|m| m.unwrap().message.rotor.theta0).collect();
     assert_eq!(theta.len(), 16);
     assert!((theta[15] - 0.13).abs() < 1e-12 && (theta[0] - 0.12).abs() < 1e-12, "{theta:?}");
 

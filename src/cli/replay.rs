@@ -43,7 +43,7 @@ pub fn run(args: &ReplayArgs) -> CommandResult {
     let case = Case::from_toml(case_text, &format!("{file}:{}", log::CASE_ATTACHMENT))?;
     let inputs: Vec<RotorInputs> = original
         .messages::<log::Inputs>(log::TOPIC_INPUTS)?
-        .map(|m| m.map(|m| RotorInputs { theta0: m.message.theta0, theta1c: m.message.theta1c, theta1s: m.message.theta1s, alpha_s: m.message.alpha_s, phi_s: m.message.phi_s, airspeed: m.message.airspeed, p_hub: m.message.p_hub, q_hub: m.message.q_hub }))
+        .map(|m| m.map(|m| m.message.rotor))
         .collect::<Result<_, _>>()?;
     if inputs.len() != run.samples() {
         return Err(format!("{file}: {} input messages, the run's duration and log interval make {}", inputs.len(), run.samples()).into());

@@ -8,25 +8,13 @@ use serde_json::{json, Value};
 
 use super::schema::{number, numbers, object, ChannelSchema};
 
-/// Controls and flight condition at one instant (topic `/inputs`); names as the FMU inputs.
+/// Controls and flight condition at one instant (topic `/inputs`): the marching model's inputs
+/// (names as the FMU inputs, flattened into the message) and the rotor speed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Inputs {
-    /// Collective pitch at 0.75 R, rad.
-    pub theta0: f64,
-    /// Lateral cyclic pitch (cos psi term), rad.
-    pub theta1c: f64,
-    /// Longitudinal cyclic pitch (sin psi term), rad.
-    pub theta1s: f64,
-    /// Longitudinal shaft tilt, + forward, rad.
-    pub alpha_s: f64,
-    /// Lateral shaft tilt, rad.
-    pub phi_s: f64,
-    /// Flight speed, m/s.
-    pub airspeed: f64,
-    /// Hub roll rate about x_H, rad/s.
-    pub p_hub: f64,
-    /// Hub pitch rate about y_H, rad/s.
-    pub q_hub: f64,
+    /// Controls, shaft tilts, airspeed and hub rates.
+    #[serde(flatten)]
+    pub rotor: crate::sim::RotorInputs,
     /// Rotor speed Omega, rad/s.
     pub omega: f64,
 }

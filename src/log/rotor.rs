@@ -11,8 +11,7 @@ use crate::sim::Rotor;
 /// every blade's tip deflections and modal coordinates, and the hub and blade frames.
 pub fn log_rotor<W: Write + Seek>(logger: &mut RunLogger<W>, t: f64, rotor: &Rotor) -> Result<(), LogError> {
     let o = rotor.outputs();
-    let i = rotor.inputs();
-    logger.log(TOPIC_INPUTS, t, &Inputs { theta0: i.theta0, theta1c: i.theta1c, theta1s: i.theta1s, alpha_s: i.alpha_s, phi_s: i.phi_s, airspeed: i.airspeed, p_hub: i.p_hub, q_hub: i.q_hub, omega: rotor.omega() })?;
+    logger.log(TOPIC_INPUTS, t, &Inputs { rotor: *rotor.inputs(), omega: rotor.omega() })?;
     let h = &o.hub;
     logger.log(TOPIC_HUB_LOADS, t, &HubLoads { fx: h.force.x, fy: h.force.y, fz: h.force.z, mx: h.moment.x, my: h.moment.y, mz: h.moment.z })?;
     let inflow = Inflow { lambda0: o.inflow[0], lambda1c: o.inflow[1], lambda1s: o.inflow[2] };

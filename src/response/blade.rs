@@ -261,21 +261,6 @@ impl ModalBlade {
         f
     }
 
-    /// Generalized aerodynamic forces on all global DOFs at state `q` with rates `q_t`
-    /// (time derivatives, SI), and the section loads at each station.
-    pub fn aero_forces(&self, op: &Operating, psi: f64, q: &[f64], q_t: &[f64]) -> Vec<f64> {
-        let mut f = vec![0.0; q.len()];
-        for st in &self.stations {
-            let (loads, _) = self.station_loads(st, op, psi, q, q_t);
-            let p = [loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment];
-            for i in 0..ELEMENT_DOFS {
-                let g = assembly::global_index(st.element, i);
-                f[g] += st.weight * (0..KINETIC_FIELDS).map(|r| st.fields[(r, i)] * p[r]).sum::<f64>();
-            }
-        }
-        f
-    }
-
     /// Section loads (blade frame, per unit span) at a station and the kinematic input used,
     /// the airload correction included.
     pub(crate) fn station_loads(&self, st: &Station, op: &Operating, psi: f64, q: &[f64], q_t: &[f64]) -> (crate::aero::SectionLoads, SectionInput) {
