@@ -1,21 +1,16 @@
 //! The time-marching rotor: one revolution of the paper's baseline (8 modes, quasi-steady aero,
-//! Pitt-Peters inflow, 4 blades, the default azimuth step) from its mu = 0.35 trim,
-//! without and with MCAP logging at the CLI's default interval (0.01 s), single thread. The
+//! Pitt-Peters inflow, 4 blades, the default azimuth step) from its mu = 0.35 trim, single
+//! thread (the same with MCAP logging: benches/log.rs). The
 //! real-time factor (simulated seconds per wall second) is one revolution's period (0.157 s)
 //! over the time per iteration; it is also printed from a timed 5-revolution run.
 
 use std::f64::consts::TAU;
-use std::io::Cursor;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use flexrotor::case::Case;
-use flexrotor::log::{LogOptions, RunInfo, RunLogger, log_rotor};
 use flexrotor::sim::{Rotor, SimOptions};
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::solver::NewtonOptions;
-
-/// The CLI's default log interval (s).
-const LOG_INTERVAL: f64 = 0.01;
 
 fn sim(c: &mut Criterion) {
     let case = Case::resolve("baseline").unwrap();
@@ -36,18 +31,6 @@ fn sim(c: &mut Criterion) {
             let mut rotor = start.clone();
             rotor.advance(period).unwrap();
             rotor
-        })
-    });
-    group.bench_function("one revolution, logged every 0.01 s", |b| {
-        b.iter(|| {
-            let mut rotor = start.clone();
-            let mut logger = RunLogger::new(Cursor::new(Vec::new()), "bench", &RunInfo::new("baseline", ""), LogOptions::default()).unwrap();
-            let samples = (period / LOG_INTERVAL).round() as usize;
-            for k in 0..samples {
-                log_rotor(&mut logger, k as f64 * LOG_INTERVAL, &rotor).unwrap();
-                rotor.advance(LOG_INTERVAL).unwrap();
-            }
-            logger.finish().unwrap()
         })
     });
     group.finish();

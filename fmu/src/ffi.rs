@@ -1,10 +1,20 @@
 //! What the fmi2 and fmi3 adapters share at the C boundary: the component behind the
 //! instance pointer, panics caught and turned into errors that are logged, C strings and
 //! arrays read safely, FMU states boxed, the resource location URI decoded.
+//!
+//! Every pointer handed to the importer (instances and FMU states) is kept in a registry of
+//! live handles until it is freed; each entry point looks its pointer up first, so that a
+//! freed, foreign or garbage pointer (a double free, a call after free, an FMI 2 instance
+//! given to an FMI 3 function) answers Error instead of undefined behaviour. The registry is
+//! bookkeeping only: instances share no model state. A pointer whose memory a later
+//! allocation has reused cannot be told apart from that allocation.
 
+use std::any::TypeId;
+use std::collections::BTreeMap;
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::PathBuf;
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 use crate::instance::Instance;
 use crate::problem::{Problem, Severity};
@@ -44,13 +54,54 @@ pub fn c_message(call: &str, message: &str) -> CString {
     CString::new(format!("{call}: {message}").replace('\0', " ")).unwrap_or_default()
 }
 
+/// What a pointer handed to the importer points to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Handle {
+    /// A `Component<B>`, by the type id of `B` (the FMI version).
+    Component(TypeId),
+    /// An FMU state (an [`Instance`]).
+    State,
+}
+
+/// The live handles by address (see the module documentation).
+static LIVE: Mutex<BTreeMap<usize, Handle>> = Mutex::new(BTreeMap::new());
+
+fn live() -> MutexGuard<'static, BTreeMap<usize, Handle>> {
+    LIVE.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// Records `p` as a live handle of kind `handle`.
+fn register(p: *mut c_void, handle: Handle) {
+    live().insert(p as usize, handle);
+}
+
+/// Whether `p` is a live handle of kind `handle`.
+fn is_live(p: *mut c_void, handle: Handle) -> bool {
+    live().get(&(p as usize)) == Some(&handle)
+}
+
+/// Forgets `p` if it is a live handle of kind `handle`; whether it was.
+fn unregister(p: *mut c_void, handle: Handle) -> bool {
+    let mut live = live();
+    let known = live.get(&(p as usize)) == Some(&handle);
+    if known {
+        live.remove(&(p as usize));
+    }
+    known
+}
+
+fn component_of<B: 'static>() -> Handle {
+    Handle::Component(TypeId::of::<B>())
+}
+
 /// Runs `f` on the component behind `c` with panics caught; a problem is logged and its
-/// status returned. A caught panic leaves the instance failed.
+/// status returned. A caught panic leaves the instance failed. A pointer that is not a live
+/// component of this FMI version answers Error (there is no logger to tell).
 ///
 /// # Safety
-/// `c` is null or a pointer made by [`into_raw`] with the same `B` and not yet freed.
-pub unsafe fn call<B: Boundary>(c: *mut c_void, name: &str, f: impl FnOnce(&mut Component<B>) -> Result<(), Problem>) -> B::Status {
-    if c.is_null() {
+/// `c` is used by one thread at a time.
+pub unsafe fn call<B: Boundary + 'static>(c: *mut c_void, name: &str, f: impl FnOnce(&mut Component<B>) -> Result<(), Problem>) -> B::Status {
+    if !is_live(c, component_of::<B>()) {
         return B::status(Severity::Error);
     }
     let component = c as *mut Component<B>;
@@ -70,19 +121,22 @@ pub unsafe fn call<B: Boundary>(c: *mut c_void, name: &str, f: impl FnOnce(&mut 
     }
 }
 
-/// A component on the heap, as the FMI instance pointer.
-pub fn into_raw<B>(component: Component<B>) -> *mut c_void {
-    Box::into_raw(Box::new(component)) as *mut c_void
+/// A component on the heap, as the FMI instance pointer (a live handle).
+pub fn into_raw<B: 'static>(component: Component<B>) -> *mut c_void {
+    let p = Box::into_raw(Box::new(component)) as *mut c_void;
+    register(p, component_of::<B>());
+    p
 }
 
-/// Frees a component made by [`into_raw`].
+/// Frees a component made by [`into_raw`]; anything else (null, freed already, another FMI
+/// version's) is ignored.
 ///
 /// # Safety
-/// `c` is null or made by [`into_raw`] with the same `B`, and freed once.
-pub unsafe fn free<B>(c: *mut c_void) {
-    if !c.is_null() {
+/// `c` is not in use by another thread.
+pub unsafe fn free<B: 'static>(c: *mut c_void) {
+    if unregister(c, component_of::<B>()) {
         let _ = guarded(|| {
-            // SAFETY: per the caller's contract.
+            // SAFETY: a live component of this type, now unregistered: freed once.
             drop(unsafe { Box::from_raw(c as *mut Component<B>) });
             Ok(())
         });
@@ -127,41 +181,59 @@ pub fn no_variables(kind: &str, vrs: &[u32]) -> Result<(), Problem> {
     }
 }
 
-/// `getFMUstate`: a copy of the instance into `*slot` (a new box, or the box already there).
+/// A state on the heap, as an FMU state pointer (a live handle).
+fn state_into_raw(state: Instance) -> *mut c_void {
+    let p = Box::into_raw(Box::new(state)) as *mut c_void;
+    register(p, Handle::State);
+    p
+}
+
+/// `getFMUstate`: a copy of the instance into `*slot`: into the state there if it is a live
+/// one, else a new state (null, as the standard asks, or anything else).
 ///
 /// # Safety
-/// `slot` is null or points to null or to a state made here.
+/// `slot` is null or valid for reads and writes.
 pub unsafe fn save_state(instance: &Instance, slot: *mut *mut c_void) -> Result<(), Problem> {
     // SAFETY: per the caller's contract.
     let slot = unsafe { slot.as_mut() }.ok_or_else(|| Problem::error("FMUState: null pointer"))?;
-    if slot.is_null() {
-        *slot = Box::into_raw(Box::new(instance.clone())) as *mut c_void;
-    } else {
-        // SAFETY: a state made here.
+    if is_live(*slot, Handle::State) {
+        // SAFETY: a live state made here.
         unsafe { *(*slot as *mut Instance) = instance.clone() };
+    } else {
+        *slot = state_into_raw(instance.clone());
     }
     Ok(())
 }
 
-/// The instance behind an FMU state pointer.
+/// The instance behind an FMU state pointer, if it is a live state.
 ///
 /// # Safety
-/// `state` is null or a state made by [`save_state`] or [`deserialize_state`], not freed.
+/// No other thread frees `state` meanwhile.
 pub unsafe fn saved<'a>(state: *mut c_void) -> Result<&'a Instance, Problem> {
-    // SAFETY: per the caller's contract.
-    unsafe { (state as *const Instance).as_ref() }.ok_or_else(|| Problem::error("FMUState: null"))
+    if state.is_null() {
+        return Err(Problem::error("FMUState: null"));
+    }
+    if !is_live(state, Handle::State) {
+        return Err(Problem::error("FMUState: not a state of this FMU (freed already, or never made here)"));
+    }
+    // SAFETY: a live state made here.
+    Ok(unsafe { &*(state as *const Instance) })
 }
 
-/// `freeFMUstate`: drops the state in `*slot` and sets it null.
+/// `freeFMUstate`: drops the state in `*slot` and sets it null; a null slot or state is
+/// ignored (the standard), a pointer that is not a live state is an error.
 ///
 /// # Safety
-/// As [`saved`] for `*slot`.
+/// `slot` is null or valid for reads and writes.
 pub unsafe fn free_state(slot: *mut *mut c_void) -> Result<(), Problem> {
     // SAFETY: per the caller's contract.
-    if let Some(slot) = unsafe { slot.as_mut() }.filter(|s| !s.is_null()) {
-        drop(unsafe { Box::from_raw(*slot as *mut Instance) });
-        *slot = std::ptr::null_mut();
+    let Some(slot) = unsafe { slot.as_mut() }.filter(|s| !s.is_null()) else { return Ok(()) };
+    if !unregister(*slot, Handle::State) {
+        return Err(Problem::error("FMUState: not a state of this FMU (freed already, or never made here)"));
     }
+    // SAFETY: a live state, now unregistered: freed once.
+    drop(unsafe { Box::from_raw(*slot as *mut Instance) });
+    *slot = std::ptr::null_mut();
     Ok(())
 }
 
@@ -184,11 +256,11 @@ pub unsafe fn deserialize_state(instance: &Instance, bytes: &[u8], slot: *mut *m
     let slot = unsafe { slot.as_mut() }.ok_or_else(|| Problem::error("FMUState: null pointer"))?;
     let mut state = instance.clone();
     state.deserialize(bytes)?;
-    if !slot.is_null() {
-        // SAFETY: a state made here.
+    if unregister(*slot, Handle::State) {
+        // SAFETY: a live state, now unregistered: freed once.
         drop(unsafe { Box::from_raw(*slot as *mut Instance) });
     }
-    *slot = Box::into_raw(Box::new(state)) as *mut c_void;
+    *slot = state_into_raw(state);
     Ok(())
 }
 

@@ -13,7 +13,7 @@ use std::ffi::{CString, c_char};
 use fmi_sys::fmi2::*;
 
 use crate::ffi::{self, Boundary, Component, array, array_mut, each, guarded, into_raw, no_variables, put, resource_folder, saved, text};
-use crate::instance::{Instance, Interface};
+use crate::instance::{Instance, Interface, Phase};
 use crate::model_description::INSTANTIATION_TOKEN;
 use crate::problem::{Problem, Severity};
 use crate::variables::STATE_SLOTS;
@@ -321,6 +321,19 @@ pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2St
     unsafe { call(c, "fmi2EnterContinuousTimeMode", |m| m.instance.enter_continuous_time_mode()) }
 }
 
+/// A Model Exchange call that has nothing to compute: refused on a Co-Simulation instance
+/// and outside `phases` (FMI 2.0 section 3.2.3).
+fn model_exchange_in(m: &Component<Logger>, call: &str, phases: &[Phase]) -> Result<(), Problem> {
+    let (interface, phase) = (m.instance.interface(), m.instance.phase());
+    if interface != Interface::ModelExchange {
+        return Err(Problem::error("a Model Exchange call on a Co-Simulation instance"));
+    }
+    if !phases.contains(&phase) {
+        return Err(Problem::error(format!("{call} called in phase {phase:?}: allowed in {phases:?}")));
+    }
+    Ok(())
+}
+
 /// `fmi2CompletedIntegratorStep` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
@@ -330,7 +343,8 @@ pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
     terminateSimulation: *mut fmi2Boolean,
 ) -> fmi2Status {
     unsafe {
-        call(c, "fmi2CompletedIntegratorStep", |_| {
+        call(c, "fmi2CompletedIntegratorStep", |m| {
+            model_exchange_in(m, "completedIntegratorStep", &[Phase::ContinuousTime])?;
             put(enterEventMode, fmi2False as fmi2Boolean, "enterEventMode")?;
             put(terminateSimulation, fmi2False as fmi2Boolean, "terminateSimulation")
         })
@@ -383,14 +397,20 @@ pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, derivatives: *mut 
 /// `fmi2GetEventIndicators` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetEventIndicators(c: fmi2Component, _eventIndicators: *mut fmi2Real, ni: usize) -> fmi2Status {
-    unsafe { call(c, "fmi2GetEventIndicators", |_| if ni == 0 { Ok(()) } else { Err(Problem::error(format!("ni = {ni}: the FMU has no event indicators"))) }) }
+    unsafe {
+        call(c, "fmi2GetEventIndicators", |m| {
+            model_exchange_in(m, "getEventIndicators", &[Phase::Initialization, Phase::Event, Phase::ContinuousTime, Phase::Terminated, Phase::Failed])?;
+            if ni == 0 { Ok(()) } else { Err(Problem::error(format!("ni = {ni}: the FMU has no event indicators"))) }
+        })
+    }
 }
 
 /// `fmi2GetNominalsOfContinuousStates` (FMI 2.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(c: fmi2Component, x_nominal: *mut fmi2Real, nx: usize) -> fmi2Status {
     unsafe {
-        call(c, "fmi2GetNominalsOfContinuousStates", |_| {
+        call(c, "fmi2GetNominalsOfContinuousStates", |m| {
+            model_exchange_in(m, "getNominalsOfContinuousStates", &[Phase::Instantiated, Phase::Event, Phase::ContinuousTime, Phase::Terminated, Phase::Failed])?;
             check_state_count(nx)?;
             array_mut(x_nominal, nx, "x_nominal")?.fill(1.0);
             Ok(())

@@ -78,6 +78,11 @@ pub struct Instance {
     trim: [f64; TRIM_RESULTS.len()],
 }
 
+/// Internal steps one `doStep` may march at the most (baseline: 218 s of simulated time, some
+/// 10 s of wall time at 8 modes); a longer step, likely a unit mistake, is refused rather than
+/// run for hours, and the instance stays ready to step.
+pub const MAX_STEPS_PER_DO_STEP: f64 = 1e5;
+
 fn sim_error(context: &str) -> impl Fn(flexrotor::sim::SimError) -> Problem + '_ {
     move |e| Problem::error(format!("{context}: {e}"))
 }
@@ -253,8 +258,17 @@ impl Instance {
         if !(h.is_finite() && h >= 0.0) {
             return Err(Problem::error(format!("doStep: communicationStepSize = {h} s: must be finite and not negative")));
         }
+        let rotor = self.rotor.as_mut().expect("built at initialization");
+        let internal = rotor.options().azimuth_step / rotor.omega();
+        if h / internal > MAX_STEPS_PER_DO_STEP {
+            return Err(Problem::error(format!(
+                "doStep: communicationStepSize = {h} s is {:.3e} internal steps of {internal:.3e} s; at most {MAX_STEPS_PER_DO_STEP:e} ({:.1} s) per doStep",
+                h / internal,
+                MAX_STEPS_PER_DO_STEP * internal
+            )));
+        }
         self.outputs = None;
-        let result = self.rotor.as_mut().expect("built at initialization").advance(h);
+        let result = rotor.advance(h);
         if let Err(e) = result {
             self.phase = Phase::Failed;
             return Err(Problem::error(format!("doStep from t = {current} s by {h} s: {e}")));

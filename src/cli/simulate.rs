@@ -46,13 +46,10 @@ pub struct SimulateArgs {
     #[arg(long)]
     log: PathBuf,
     /// Simulated time between logged samples (s); the inputs are sampled at these times and
-    /// held in between.
-    #[arg(long, default_value_t = DEFAULT_LOG_INTERVAL)]
-    log_interval: f64,
+    /// held in between. Default: 4 internal steps (baseline: 8.7 ms, 20 deg of azimuth).
+    #[arg(long)]
+    log_interval: Option<f64>,
 }
-
-/// The default log interval (s): about 9 azimuth steps of the baseline rotor (23 deg).
-pub const DEFAULT_LOG_INTERVAL: f64 = 0.01;
 
 /// How a run starts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -139,7 +136,7 @@ impl Run {
 
     /// Marches the run: at sample `k` (time `k * log_interval`) the inputs become
     /// `inputs(k, t)`, `sample(k, rotor)` is called, and the rotor advances one interval.
-    pub(crate) fn march(&self, rotor: &mut Rotor, mut inputs: impl FnMut(usize, f64) -> Result<RotorInputs, String>, mut sample: impl FnMut(usize, &Rotor) -> Result<(), Box<dyn std::error::Error>>) -> CommandResult {
+    pub(crate) fn march(&self, rotor: &mut Rotor, mut inputs: impl FnMut(usize, f64) -> Result<RotorInputs, String>, mut sample: impl FnMut(usize, &mut Rotor) -> Result<(), Box<dyn std::error::Error>>) -> CommandResult {
         let samples = self.samples();
         for k in 0..samples {
             let t = k as f64 * self.log_interval;
@@ -166,14 +163,20 @@ pub fn run(args: &SimulateArgs) -> CommandResult {
     if !(args.duration.is_finite() && args.duration > 0.0) {
         return Err(format!("--duration {} must be a positive number of seconds", args.duration).into());
     }
-    if !(args.log_interval.is_finite() && args.log_interval > 0.0 && args.log_interval <= args.duration) {
-        return Err(format!("--log-interval {} must be positive and at most the duration", args.log_interval).into());
+    if let Some(interval) = args.log_interval.filter(|i| !(i.is_finite() && *i > 0.0 && *i <= args.duration)) {
+        return Err(format!("--log-interval {interval} must be positive and at most the duration").into());
     }
     let case = Case::resolve(&args.case)?;
     let inflow = if args.inflow == Inflow::Drees { InflowModel::Drees } else { InflowModel::PittPeters };
-    let run = Run { options: SimOptions { modes: args.modes, inflow, density: args.density, ..SimOptions::default() }, start: args.start, mu: args.mu, duration: args.duration, log_interval: args.log_interval };
+    let options = SimOptions { modes: args.modes, inflow, density: args.density, ..SimOptions::default() };
+    // The default log interval depends on the rotor: set once it is built.
+    let mut run = Run { options, start: args.start, mu: args.mu, duration: args.duration, log_interval: args.log_interval.unwrap_or(f64::NAN) };
     let series = args.inputs.as_deref().map(InputSeries::read).transpose()?;
     let (mut rotor, trimmed) = run.start(&case)?;
+    run.log_interval = args.log_interval.unwrap_or_else(|| log::default_log_interval(&rotor));
+    if run.log_interval > run.duration {
+        return Err(format!("--duration {} is shorter than the default log interval {} s: give --log-interval", run.duration, run.log_interval).into());
+    }
     let mut logger = RunLogger::create(&args.log, &run.info(&args.case, &case_text(&case)?), LogOptions::default())?;
     let samples = run.samples();
     let clock = std::time::Instant::now();

@@ -53,7 +53,7 @@ pub use compare::{compare, compare_logs, Comparison, ChannelDeviation, FieldDevi
 pub use flatten::{flatten, FlatValue};
 pub use frames::{rotor_frames, FrameTransform, Quaternion, Time, Vector3};
 pub use reader::{LoggedMessage, RunLog, Stamped};
-pub use rotor::log_rotor;
+pub use rotor::{default_log_interval, log_rotor, DEFAULT_LOG_STEPS};
 pub use summary::{ChannelSummary, LogSummary, Recovery, RunMetadata};
 pub use schema::ChannelSchema;
 pub use writer::{sim_time_ns, LogOptions, RunInfo, RunLogger, WriteSummary};

@@ -120,6 +120,8 @@ pub struct RunLogger<W: Write + Seek> {
     options: LogOptions,
     chunk_messages: usize,
     chunk_start_ns: Option<u64>,
+    /// The JSON of the message being written, reused from message to message.
+    buffer: Vec<u8>,
 }
 
 impl RunLogger<BufWriter<File>> {
@@ -158,7 +160,7 @@ impl<W: Write + Seek> RunLogger<W> {
         };
         writer.attach(&case).map_err(write_err)?;
         writer.flush().map_err(write_err)?;
-        Ok(Self { file, writer, channels: HashMap::new(), options, chunk_messages: 0, chunk_start_ns: None })
+        Ok(Self { file, writer, channels: HashMap::new(), options, chunk_messages: 0, chunk_start_ns: None, buffer: Vec::new() })
     }
 
     /// Logs `message` on `topic` at simulation time `time_s` (s from t = 0).
@@ -169,13 +171,14 @@ impl<W: Write + Seek> RunLogger<W> {
 
     /// Logs `message` on `topic` at log time `time_ns` (ns from t = 0).
     pub fn log_ns<T: ChannelSchema>(&mut self, topic: &str, time_ns: u64, message: &T) -> Result<(), LogError> {
-        let data = serde_json::to_vec(message).map_err(|e| LogError::Json {
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, message).map_err(|e| LogError::Json {
             file: self.file.clone(),
             topic: topic.to_string(),
             detail: format!("cannot encode `{}`: {e}", T::NAME),
         })?;
         let header = self.header::<T>(topic, time_ns)?;
-        self.writer.write_to_known_channel(&header, &data).map_err(|source| LogError::Write { file: self.file.clone(), source })?;
+        self.writer.write_to_known_channel(&header, &self.buffer).map_err(|source| LogError::Write { file: self.file.clone(), source })?;
         self.count_for_chunk(time_ns)
     }
 

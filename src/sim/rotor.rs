@@ -210,8 +210,9 @@ impl Rotor {
         let steps = (0..whole as usize).map(|_| h).chain((rest.abs() > 1e-12 * h).then_some(rest));
         let (mut rk4, mut x, mut scratch) = (std::mem::take(&mut self.rk4), std::mem::take(&mut self.x), std::mem::take(&mut self.scratch));
         let mut t = self.time;
+        let context = self.inputs.to_array();
         let result = steps.into_iter().try_for_each(|step| {
-            let r = rk4.step(t, step, &mut x, |t, x, dx| self.evaluate_derivatives(t, x, dx, &mut scratch));
+            let r = rk4.step(t, step, &mut x, &context, |t, x, dx| self.evaluate_derivatives(t, x, dx, &mut scratch, false).map(|_| ()));
             t += step;
             r
         });
@@ -223,9 +224,31 @@ impl Rotor {
 
     /// The outputs at the current time, state and inputs.
     pub fn outputs(&self) -> RotorOutputs {
+        let mut dx = vec![0.0; self.x.len()];
+        self.outputs_and_derivatives(&mut dx, &mut Scratch::default()).0
+    }
+
+    /// The outputs at the current time, state and inputs, as [`Self::outputs`]; the state
+    /// derivative evaluated for them is kept for the first stage of the next step, so that
+    /// sampling the outputs between steps (a log) costs only the hub loads and the march
+    /// stays bit for bit the same.
+    pub fn sample(&mut self) -> RotorOutputs {
+        let (mut dx, mut scratch) = (vec![0.0; self.x.len()], std::mem::take(&mut self.scratch));
+        let (outputs, evaluated) = self.outputs_and_derivatives(&mut dx, &mut scratch);
+        self.scratch = scratch;
+        if evaluated {
+            self.rk4.remember_first_stage(self.time, &self.x, &self.inputs.to_array(), &dx);
+        }
+        outputs
+    }
+
+    /// The outputs and `dx/dt` (into `dx`) at the current time, state and inputs; false (and
+    /// NaN hub loads) where the model is outside its domain.
+    fn outputs_and_derivatives(&self, dx: &mut [f64], scratch: &mut Scratch) -> (RotorOutputs, bool) {
         let model = &self.model;
-        let hub = match self.evaluate(&self.x, &mut Scratch::default(), true) {
-            Ok(Evaluation { hub: Some(hub), .. }) => hub,
+        let evaluated = self.evaluate_derivatives(self.time, &self.x, dx, scratch, true);
+        let hub = match evaluated {
+            Ok(Some(hub)) => hub,
             _ => HubLoads { force: Vector3::repeat(f64::NAN), moment: Vector3::repeat(f64::NAN) },
         };
         let n = model.blade.mode_count();
@@ -233,7 +256,7 @@ impl Rotor {
         let tip = (0..model.blades).map(|m| model.blade.tip(&model.blade.state(&self.x[2 * n * m..2 * n * m + n]))).collect();
         let inflow = self.inflow_state(&self.x);
         let torque = -hub.moment.z;
-        RotorOutputs {
+        let outputs = RotorOutputs {
             ct: hub.force.z / model.force_scale,
             power: torque * model.omega(),
             torque,
@@ -242,7 +265,8 @@ impl Rotor {
             tip,
             azimuth: psi.rem_euclid(TAU),
             time: self.time,
-        }
+        };
+        (outputs, evaluated.is_ok())
     }
 
     /// Length of the state vector: `2 N_modes` per blade, 3 inflow states, the azimuth.
@@ -288,7 +312,7 @@ impl Rotor {
     /// Writes `dx/dt` at the current time, state and inputs into `out` (length
     /// [`Self::state_len`]); all NaN where the model is outside its domain.
     pub fn derivatives(&self, out: &mut [f64]) {
-        if self.evaluate_derivatives(self.time, &self.x, out, &mut Scratch::default()).is_err() {
+        if self.evaluate_derivatives(self.time, &self.x, out, &mut Scratch::default(), false).is_err() {
             out.fill(f64::NAN);
         }
     }
@@ -360,9 +384,9 @@ impl Rotor {
         self.inputs.p_hub * c + self.inputs.q_hub * s
     }
 
-    /// The state derivative, or why the model cannot give it.
-    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64], scratch: &mut Scratch) -> Result<(), SimError> {
-        let e = self.evaluate(x, scratch, false).map_err(|reason| SimError::Evaluation { time, reason })?;
+    /// The state derivative and, if `with_hub`, the hub loads; or why the model cannot give them.
+    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64], scratch: &mut Scratch, with_hub: bool) -> Result<Option<HubLoads>, SimError> {
+        let e = self.evaluate(x, scratch, with_hub).map_err(|reason| SimError::Evaluation { time, reason })?;
         let n = self.model.blade.mode_count();
         for (m, accel) in scratch.accelerations.chunks_exact(n).enumerate() {
             let o = 2 * n * m;
@@ -372,7 +396,7 @@ impl Rotor {
         let i = self.inflow_offset();
         out[i..i + 3].copy_from_slice(&e.inflow_rate);
         out[i + 3] = self.model.omega();
-        Ok(())
+        Ok(e.hub)
     }
 
     /// Modal accelerations of every blade (into `scratch.accelerations`), the inflow rates and,
