@@ -48,13 +48,19 @@ fn replay_reproduces_a_cli_log_bit_for_bit_and_python_reads_it() {
             assert_eq!(field["mismatches"].as_u64(), Some(0), "{}: {}", channel["topic"], field);
         }
     }
-    // The log holds the run's inputs (16 samples at 0.01 s), the trim start and the case.
+    // The log holds the run's inputs (one sample at t = 0 and one per default log interval,
+    // a whole number of azimuth steps), the trim start and the case.
     let read = RunLog::open(&log).unwrap();
-    assert_eq!(read.metadata().unwrap().options["start"], "trim");
+    let options = read.metadata().unwrap().options;
+    assert_eq!(options["start"], "trim");
+    let interval: f64 = options["log_interval"].parse().unwrap();
+    let step = options["azimuth_step"].parse::<f64>().unwrap() / flexrotor::case::Case::resolve("baseline").unwrap().blade.omega;
+    assert_eq!(interval, f64::from(flexrotor::log::DEFAULT_LOG_STEPS) * step, "log_interval");
     assert!(read.case_text().unwrap().contains("[rotor]"));
     let theta: Vec<f64> = read.messages::<flexrotor::log::Inputs>(TOPIC_INPUTS).unwrap().map(|m| m.unwrap().message.rotor.theta0).collect();
-    assert_eq!(theta.len(), 16);
-    assert!((theta[15] - 0.13).abs() < 1e-12 && (theta[0] - 0.12).abs() < 1e-12, "{theta:?}");
+    let samples = (0.15 / interval).round() as usize + 1;
+    assert_eq!(theta.len(), samples);
+    assert!((theta[samples - 1] - 0.13).abs() < 1e-12 && (theta[0] - 0.12).abs() < 1e-12, "{theta:?}");
 
     let script = r#"
 import json, sys
@@ -74,7 +80,7 @@ with open(sys.argv[1], "rb") as f:
     let seen: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for topic in [TOPIC_INPUTS, TOPIC_HUB_LOADS, TOPIC_ROTOR, TOPIC_BLADES, TOPIC_TF] {
         assert!(seen["schemas"][topic].is_string(), "{topic} missing: {seen}");
-        assert!(seen["counts"][topic].as_u64().unwrap() >= 16, "{topic}: {seen}");
+        assert!(seen["counts"][topic].as_u64().unwrap() >= samples as u64, "{topic}: {seen}");
     }
     assert_eq!(seen["schemas"][TOPIC_TF], "foxglove.FrameTransform");
     assert_eq!(seen["encodings"], serde_json::json!(["jsonschema"]));
