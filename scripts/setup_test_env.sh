@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what the test suite needs beyond Rust, gcc and Python 3.11:
 # - libclang-dev, for the `fmi-sys` crate's bindgen build;
+# - valgrind, for the FMU leak check (scripts/leak_check.sh);
 # - a Python venv in .venv-test with the packages of scripts/requirements-test.txt
 #   (fmpy, mcap, libcosimpy, fmu-manipulation-toolbox, pythonfmu, dask).
 # Idempotent: a second run installs nothing new. Tests find the venv's Python through
@@ -13,6 +14,14 @@ if ! dpkg -s libclang-dev >/dev/null 2>&1; then
     [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
     $sudo_cmd apt-get update -qq
     DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq libclang-dev >/dev/null
+fi
+
+# valgrind, for the FMU leak check (scripts/leak_check.sh, fmu/tests/abuse.rs).
+if ! command -v valgrind >/dev/null; then
+    sudo_cmd=""
+    [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+    $sudo_cmd apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq valgrind >/dev/null
 fi
 
 venv=.venv-test

@@ -80,7 +80,7 @@ fn take_messages(name: &str) -> Vec<String> {
     mine.into_iter().map(|(_, m)| m).collect()
 }
 
-/// The FMI 3 logger: the instance environment is the instance name (a leaked C string).
+/// The FMI 3 logger: the instance environment is the instance name (a static C string).
 unsafe extern "C" fn log3(environment: fmi3InstanceEnvironment, _status: fmi3Status, _category: fmi3String, message: fmi3String) {
     let name = unsafe { CStr::from_ptr(environment as *const c_char) }.to_string_lossy().into_owned();
     let message = unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned();
@@ -107,11 +107,11 @@ fn instantiate2(name: &str, kind: fmi2Type) -> fmi2Component {
     component
 }
 
-/// An FMI 3 Co-Simulation instance named `name`.
-fn instantiate3(name: &str) -> fmi3Instance {
+/// An FMI 3 Co-Simulation instance named `name`; the name is also the logger's environment.
+fn instantiate3(name: &'static CStr) -> fmi3Instance {
     record_messages();
-    let environment = c(name).into_raw() as fmi3InstanceEnvironment;
-    let (name, token) = (c(name), c(INSTANTIATION_TOKEN));
+    let environment = name.as_ptr() as fmi3InstanceEnvironment;
+    let token = c(INSTANTIATION_TOKEN);
     let instance = unsafe {
         fmi3().fmi3InstantiateCoSimulation(name.as_ptr(), token.as_ptr(), null(), false, true, false, false, null(), 0, environment, Some(log3), None)
     };
@@ -267,7 +267,7 @@ fn fmi2_model_exchange_refuses_every_call_out_of_order() {
 #[test]
 fn fmi3_cosimulation_refuses_every_call_out_of_order() {
     let name = "fmi3-order";
-    let i = instantiate3(name);
+    let i = instantiate3(c"fmi3-order");
     let lib = fmi3();
     let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
     let mut step = |i: fmi3Instance, t: f64| unsafe { lib.fmi3DoStep(i, t, STEP, true, &mut event, &mut terminate, &mut early, &mut last) };
@@ -382,7 +382,7 @@ fn double_free_and_calls_after_free_answer_error() {
             assert_eq!(f(c), ERROR2, "{call} after free");
         }
     }
-    let i = instantiate3("freed3");
+    let i = instantiate3(c"freed3");
     unsafe {
         lib3.fmi3FreeInstance(i);
         lib3.fmi3FreeInstance(i);
@@ -424,7 +424,7 @@ fn non_finite_inputs_parameters_and_times_answer_error_and_change_nothing() {
     }
     assert_eq!(run2(c, &mut 0.0, 3), reference, "the refused calls changed nothing: the run is bit for bit the reference");
     let fmi3 = fmi3();
-    let i = instantiate3("nan3");
+    let i = instantiate3(c"nan3");
     unsafe {
         assert_eq!(fmi3.fmi3SetFloat64(i, &THETA0, 1, &f64::NAN, 1), ERROR3);
         assert_eq!(fmi3.fmi3EnterInitializationMode(i, false, 0.0, f64::INFINITY, false, 0.0), ERROR3, "an infinite start time");
@@ -456,7 +456,7 @@ fn zero_negative_and_huge_step_sizes() {
     let mut t = 0.0;
     assert!(run2(c, &mut t, 2).iter().all(|v| f64::from_bits(v[0]).is_finite()), "the instance still steps");
     let fmi3 = fmi3();
-    let i = instantiate3("steps3");
+    let i = instantiate3(c"steps3");
     unsafe {
         assert_eq!(fmi3.fmi3SetInt32(i, &vr::N_MODES, 1, &2, 1), OK3);
         assert_eq!(fmi3.fmi3EnterInitializationMode(i, false, 0.0, 0.0, false, 0.0), OK3);
@@ -494,7 +494,7 @@ pub fn instantiate_free_cycles(cycles: usize) {
             }
             lib.fmi2FreeInstance(c);
         }
-        let i = instantiate3("cycle3");
+        let i = instantiate3(c"cycle3");
         unsafe { lib3.fmi3FreeInstance(i) };
     }
     take_messages("cycle");
@@ -503,6 +503,40 @@ pub fn instantiate_free_cycles(cycles: usize) {
 #[test]
 fn thousands_of_instantiate_free_cycles() {
     instantiate_free_cycles(5000);
+}
+
+/// The cycles scripts/leak_check.sh runs under valgrind (`FLEXROTOR_LEAK_CYCLES`, default 1000).
+#[test]
+#[ignore = "run under valgrind by scripts/leak_check.sh"]
+fn instantiate_free_cycles_for_the_leak_check() {
+    let cycles = std::env::var("FLEXROTOR_LEAK_CYCLES").map_or(1000, |v| v.parse().expect("FLEXROTOR_LEAK_CYCLES: a count"));
+    instantiate_free_cycles(cycles);
+}
+
+/// Bytes valgrind reports lost of `kind` (`definitely`, `indirectly`); 0 when it found every
+/// heap block freed.
+fn lost(report: &str, kind: &str) -> u64 {
+    if report.contains("All heap blocks were freed") {
+        return 0;
+    }
+    let line = report.lines().find(|l| l.contains(&format!("{kind} lost:"))).unwrap_or_else(|| panic!("no `{kind} lost` line in:\n{report}"));
+    let figure = line.split(&format!("{kind} lost:")).nth(1).and_then(|r| r.split_whitespace().next()).expect("a byte count");
+    figure.replace(',', "").parse().expect("a byte count")
+}
+
+#[test]
+fn a_thousand_instantiate_free_cycles_leak_nothing_under_valgrind() {
+    let out = std::process::Command::new("bash")
+        .arg(fmu_common::root().join("scripts/leak_check.sh"))
+        .arg("1000")
+        .env("FLEXROTOR_ABUSE_TEST", std::env::current_exe().unwrap())
+        .output()
+        .expect("run scripts/leak_check.sh");
+    let report = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "scripts/leak_check.sh failed:\n{report}");
+    assert!(report.contains("1000 cycles"), "{report}");
+    assert_eq!(lost(&report, "definitely"), 0, "{report}");
+    assert_eq!(lost(&report, "indirectly"), 0, "{report}");
 }
 
 #[test]
