@@ -5,15 +5,21 @@
 
 use std::path::PathBuf;
 
-use flexrotor::sim::{Rotor, RotorInputs, RotorOutputs};
+use flexrotor::sim::{InflowModel, Rotor, RotorInputs, RotorOutputs};
+use flexrotor::stability::rotor::{self as rotor_stability, EigenvalueEntry, RotorOptions};
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::solver::NewtonOptions;
 
 use crate::parameters::{Mode, Parameters, check_real};
 use crate::problem::Problem;
 use crate::variables::{
-    DERIVATIVE_VR, INPUTS, MAX_BLADES, MAX_MODES, OUTPUTS, Output, STATE_SLOTS, STATE_VR, TRIM_RESULTS, vr,
+    DERIVATIVE_VR, FloquetField, INPUTS, MAX_BLADES, MAX_MODES, OUTPUTS, Output, STATE_SLOTS, STATE_VR, TRIM_RESULTS,
+    floquet_slot, vr,
 };
+
+/// The trim's Newton tolerance: the one of the CLI's `trim` and `stability` commands, so that
+/// the FMU's trim and Floquet table are theirs.
+const TRIM_TOLERANCE: f64 = 1e-7;
 
 /// Which FMI interface the instance serves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,8 +66,8 @@ impl Phase {
     }
 }
 
-/// One instance: parameters, inputs, the marching rotor once initialized, the trim results.
-/// `Clone` is the FMU state of `fmi2GetFMUstate` / `fmi3GetFMUState`.
+/// One instance: parameters, inputs, the marching rotor once initialized, the trim results and
+/// the Floquet table. `Clone` is the FMU state of `fmi2GetFMUstate` / `fmi3GetFMUState`.
 #[derive(Clone)]
 pub struct Instance {
     interface: Interface,
@@ -76,6 +82,8 @@ pub struct Instance {
     /// Outputs at the current time, state and inputs, once asked for.
     outputs: Option<RotorOutputs>,
     trim: [f64; TRIM_RESULTS.len()],
+    /// The Floquet table about the trim (`trim` mode), by increasing fixed-frame frequency.
+    floquet: Vec<EigenvalueEntry>,
 }
 
 fn sim_error(context: &str) -> impl Fn(flexrotor::sim::SimError) -> Problem + '_ {
@@ -100,6 +108,7 @@ impl Instance {
             built_with: None,
             outputs: None,
             trim: [0.0; TRIM_RESULTS.len()],
+            floquet: Vec::new(),
         }
     }
 
@@ -200,19 +209,9 @@ impl Instance {
         }
         let mut rotor = Rotor::new(&case, &options).map_err(sim_error("cannot build the rotor"))?;
         self.trim = [0.0; TRIM_RESULTS.len()];
+        self.floquet.clear();
         if self.parameters.mode() == Mode::Trim {
-            let airspeed = self.inputs[5];
-            let tip_speed = case.blade.omega * case.blade.radius;
-            let mu = airspeed / tip_speed;
-            let problem = TrimProblem::new(&case, mu, options.density, options.modes)
-                .map_err(|e| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
-            let trim = problem
-                .solve(&NewtonOptions::default())
-                .map_err(|e| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
-            rotor.start_from_trim(&trim).map_err(sim_error("starting from the trim"))?;
-            self.inputs = rotor.inputs().to_array();
-            let c = &trim.controls;
-            self.trim = [c.theta_75, c.theta_1c, c.theta_1s, c.theta_tail, c.alpha_s, c.phi_s];
+            self.trim_and_analyse(&case, &mut rotor)?;
         }
         let x = rotor.state().to_vec();
         rotor.set_state(self.start_time, &x).map_err(sim_error("initial state"))?;
@@ -220,6 +219,34 @@ impl Instance {
         self.built_with = Some(self.parameters.clone());
         self.outputs = None;
         Ok(())
+    }
+
+    /// `trim` mode: the coupled trim at the initial airspeed, the rotor started on it, the
+    /// trimmed controls as inputs, and the whole-rotor Floquet analysis about the trim (with
+    /// the Pitt-Peters states when the inflow is Pitt-Peters).
+    fn trim_and_analyse(&mut self, case: &flexrotor::case::Case, rotor: &mut Rotor) -> Result<(), Problem> {
+        let options = self.parameters.sim_options();
+        let airspeed = self.inputs[5];
+        let mu = airspeed / (case.blade.omega * case.blade.radius);
+        let at = |e: &dyn std::fmt::Display| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}"));
+        let problem = TrimProblem::new(case, mu, options.density, options.modes).map_err(|e| at(&e))?;
+        let trim = problem.solve(&NewtonOptions { tolerance: TRIM_TOLERANCE, ..NewtonOptions::default() }).map_err(|e| at(&e))?;
+        rotor.start_from_trim(&trim).map_err(sim_error("starting from the trim"))?;
+        self.inputs = rotor.inputs().to_array();
+        let c = &trim.controls;
+        self.trim = [c.theta_75, c.theta_1c, c.theta_1s, c.theta_tail, c.alpha_s, c.phi_s];
+        let stability = RotorOptions { dynamic_inflow: options.inflow == InflowModel::PittPeters, ..RotorOptions::default() };
+        let analysis = rotor_stability::analyse(&problem, &trim, &stability)
+            .map_err(|e| Problem::error(format!("Floquet stability about the trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
+        self.floquet = analysis.entries;
+        Ok(())
+    }
+
+    /// The Floquet table about the trim (empty in `march` mode), by increasing fixed-frame
+    /// frequency; the FMU exposes its first [`crate::variables::FLOQUET_ENTRIES`] entries.
+    pub fn floquet(&mut self) -> Result<&[EigenvalueEntry], Problem> {
+        self.prepare_if_initializing()?;
+        Ok(&self.floquet)
     }
 
     fn apply_inputs(&mut self) -> Result<(), Problem> {
@@ -404,6 +431,15 @@ impl Instance {
                 self.prepare_if_initializing()?;
                 Ok(self.trim[(vr - vr::FIRST_TRIM) as usize])
             }
+            _ if floquet_slot(vr).is_some_and(|(_, field)| field != FloquetField::Label) => {
+                let (k, field) = floquet_slot(vr).expect("just checked");
+                Ok(self.floquet()?.get(k).map_or(0.0, |e| match field {
+                    FloquetField::Real => e.real,
+                    FloquetField::Imag => e.imag,
+                    FloquetField::Damping => e.damping_ratio,
+                    FloquetField::Frequency | FloquetField::Label => e.frequency_hz,
+                }))
+            }
             _ if (STATE_VR..STATE_VR + STATE_SLOTS as u32).contains(&vr) => {
                 let mut x = vec![0.0; STATE_SLOTS];
                 self.state_slots(&mut x)?;
@@ -460,8 +496,12 @@ impl Instance {
         self.parameters.set_integer(vr, value)
     }
 
-    /// Value of the string variable `vr`.
-    pub fn string(&self, vr: u32) -> Result<&str, Problem> {
+    /// Value of the string variable `vr`: a parameter or a Floquet mode label (empty in an
+    /// unused slot).
+    pub fn string(&mut self, vr: u32) -> Result<&str, Problem> {
+        if let Some((k, FloquetField::Label)) = floquet_slot(vr) {
+            return Ok(self.floquet()?.get(k).map_or("", |e| e.label.as_str()));
+        }
         self.parameters.string(vr).ok_or_else(|| unknown("string", vr))
     }
 
@@ -487,7 +527,7 @@ impl Instance {
     }
 
     /// The FMU state as bytes (FMI `serializeFMUstate`): phase, parameters, inputs, start
-    /// time, trim results, rotor time and state, all bit for bit.
+    /// time, trim results, Floquet table, rotor time and state, all bit for bit.
     pub fn serialize(&self) -> Vec<u8> {
         let mut w = crate::snapshot::Writer::default();
         w.bytes(crate::snapshot::MAGIC);
@@ -503,6 +543,9 @@ impl Instance {
         }
         w.f64s(&self.inputs);
         w.f64s(&self.trim);
+        let numbers: Vec<f64> = self.floquet.iter().flat_map(entry_numbers).collect();
+        w.f64s(&numbers);
+        self.floquet.iter().for_each(|e| w.string(&e.label));
         match &self.rotor {
             Some(rotor) => {
                 w.u8(1);
@@ -532,6 +575,12 @@ impl Instance {
         (p.azimuth_step, p.rho, p.omega, p.log_interval) = (reals[0], reals[1], reals[2], reals[3]);
         let inputs: [f64; 8] = r.f64s().and_then(|v| v.try_into().ok()).ok_or_else(|| bad("inputs"))?;
         let trim: [f64; TRIM_RESULTS.len()] = r.f64s().and_then(|v| v.try_into().ok()).ok_or_else(|| bad("trim results"))?;
+        let numbers = r.f64s().filter(|v| v.len() % ENTRY_NUMBERS == 0).ok_or_else(|| bad("Floquet table"))?;
+        let floquet: Vec<EigenvalueEntry> = numbers
+            .chunks(ENTRY_NUMBERS)
+            .map(|n| r.string().map(|label| entry_from_numbers(label, n)))
+            .collect::<Option<_>>()
+            .ok_or_else(|| bad("Floquet labels"))?;
         let rotor_state = match r.u8().ok_or_else(|| bad("truncated"))? {
             1 => Some((r.f64().ok_or_else(|| bad("truncated"))?, r.f64s().ok_or_else(|| bad("rotor state"))?)),
             _ => None,
@@ -558,9 +607,32 @@ impl Instance {
             restored.apply_inputs()?;
         }
         restored.trim = trim;
+        restored.floquet = floquet;
         restored.phase = phase;
         *self = restored;
         Ok(())
+    }
+}
+
+/// Numbers of a Floquet entry in the serialized state.
+const ENTRY_NUMBERS: usize = 7;
+
+/// A Floquet entry's numbers, in the order [`entry_from_numbers`] reads them.
+fn entry_numbers(e: &EigenvalueEntry) -> [f64; ENTRY_NUMBERS] {
+    [e.real, e.imag, e.damping_ratio, e.frequency_hz, e.frequency_rotating_per_rev, e.decay_rate_per_rev, e.participation]
+}
+
+/// The Floquet entry of a label and the numbers of [`entry_numbers`].
+fn entry_from_numbers(label: String, n: &[f64]) -> EigenvalueEntry {
+    EigenvalueEntry {
+        label,
+        real: n[0],
+        imag: n[1],
+        damping_ratio: n[2],
+        frequency_hz: n[3],
+        frequency_rotating_per_rev: n[4],
+        decay_rate_per_rev: n[5],
+        participation: n[6],
     }
 }
 

@@ -14,7 +14,7 @@ use crate::variables::{
 /// The model identifier: the shared library's name inside the FMU.
 pub const MODEL_IDENTIFIER: &str = "FlexRotor";
 /// The FMI 2 `guid` and FMI 3 `instantiationToken`; changes whenever the variable table does.
-pub const INSTANTIATION_TOKEN: &str = "{208af16c-4206-4d0d-9626-67bff15cf52a}";
+pub const INSTANTIATION_TOKEN: &str = "{17768378-2487-4139-989f-9bfa2ae18602}";
 /// `DefaultExperiment`: start, stop and communication step (s); about six revolutions of the
 /// paper's rotor at 40.1 rad/s, each step some two to three internal steps of 5 deg.
 pub const DEFAULT_EXPERIMENT: (f64, f64, f64) = (0.0, 1.0, 0.005);

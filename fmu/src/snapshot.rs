@@ -1,8 +1,8 @@
 //! The byte format of a serialized FMU state: little-endian numbers, length-prefixed strings
 //! and vectors, behind a magic header. Reals are stored bit for bit.
 
-/// First bytes of every serialized state (format version 1).
-pub const MAGIC: &[u8] = b"flexrotor-fmu-state-1";
+/// First bytes of every serialized state (format version 2: with the Floquet table).
+pub const MAGIC: &[u8] = b"flexrotor-fmu-state-2";
 
 /// Appends values to a byte buffer.
 #[derive(Default)]

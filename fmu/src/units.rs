@@ -20,7 +20,7 @@ const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 const RPM_PER_RAD_S: f64 = 30.0 / std::f64::consts::PI;
 
 /// Every unit the variable table uses.
-pub const UNITS: [Unit; 9] = [
+pub const UNITS: [Unit; 11] = [
     Unit { name: "rad", quantity: "Angle", base: [0, 0, 0, 1], display: &[("deg", DEG_PER_RAD)] },
     Unit { name: "rad/s", quantity: "AngularVelocity", base: [0, 0, -1, 1], display: &[("deg/s", DEG_PER_RAD), ("rpm", RPM_PER_RAD_S)] },
     Unit { name: "m", quantity: "Length", base: [0, 1, 0, 0], display: &[] },
@@ -30,6 +30,8 @@ pub const UNITS: [Unit; 9] = [
     Unit { name: "N", quantity: "Force", base: [1, 1, -2, 0], display: &[] },
     Unit { name: "N.m", quantity: "Torque", base: [1, 2, -2, 0], display: &[] },
     Unit { name: "W", quantity: "Power", base: [1, 2, -3, 0], display: &[] },
+    Unit { name: "1/s", quantity: "Rate", base: [0, 0, -1, 0], display: &[] },
+    Unit { name: "Hz", quantity: "Frequency", base: [0, 0, -1, 0], display: &[] },
 ];
 
 /// The unit named `name`, if the table defines it.

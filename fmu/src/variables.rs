@@ -94,8 +94,9 @@ pub const MAX_BLADES: usize = 4;
 /// Model Exchange state slots: `2 MAX_MODES` per blade, three inflow states, the azimuth.
 pub const STATE_SLOTS: usize = 2 * MAX_MODES * MAX_BLADES + 4;
 
-/// Value references of the parameters (1..), inputs (100..), outputs (200..) and trim results
-/// (300..); the Model Exchange states are [`STATE_VR`].. and their derivatives [`DERIVATIVE_VR`]...
+/// Value references of the parameters (1..), inputs (100..), outputs (200..), trim results
+/// (300..) and the Floquet table (400..); the Model Exchange states are [`STATE_VR`].. and
+/// their derivatives [`DERIVATIVE_VR`]...
 pub mod vr {
     /// `case` (string).
     pub const CASE: u32 = 1;
@@ -123,6 +124,9 @@ pub mod vr {
     pub const FIRST_OUTPUT: u32 = 200;
     /// First trim result, `trim.theta0`; they follow in [`super::TRIM_RESULTS`] order.
     pub const FIRST_TRIM: u32 = 300;
+    /// First Floquet table variable, `floquet[1].re`; entry `k` (1-based) has the value
+    /// references `FIRST_FLOQUET + 5 (k - 1) + f`, `f` indexing [`super::FLOQUET_FIELDS`].
+    pub const FIRST_FLOQUET: u32 = 400;
 }
 
 /// Value reference of Model Exchange state slot 0.
@@ -247,6 +251,64 @@ pub const TRIM_RESULTS: [(&str, &str); 6] = [
     ("trim.phi_s", "Trimmed lateral shaft tilt"),
 ];
 
+/// Entries of the Floquet table the FMU exposes: the eigenvalue count of a [`MAX_BLADES`]-bladed
+/// rotor at [`MAX_MODES`] modes with the three Pitt-Peters states (two states per blade mode
+/// and blade, one entry per real eigenvalue or conjugate pair), so that every 4-bladed table
+/// fits whole. A rotor with more blades (Co-Simulation only) exposes its first entries.
+pub const FLOQUET_ENTRIES: usize = 2 * MAX_MODES * MAX_BLADES + 3;
+
+/// One field of a Floquet table entry (`flexrotor::stability::rotor::EigenvalueEntry`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FloquetField {
+    /// Real part of the characteristic exponent (1/s).
+    Real,
+    /// Imaginary part, fixed frame (1/s).
+    Imag,
+    /// Damping ratio.
+    Damping,
+    /// Fixed-frame frequency (Hz).
+    Frequency,
+    /// The mode's label (a string).
+    Label,
+}
+
+/// The fields of a Floquet table entry in value-reference order: name suffix, unit, what,
+/// description.
+pub const FLOQUET_FIELDS: [(&str, Option<&str>, FloquetField, &str); 5] = [
+    ("re", Some("1/s"), FloquetField::Real, "Floquet characteristic exponent, real part (negative: stable); 0 in an unused slot"),
+    ("im", Some("1/s"), FloquetField::Imag, "Floquet characteristic exponent, fixed-frame imaginary part (>= 0)"),
+    ("damping", None, FloquetField::Damping, "Damping ratio -re / |exponent|"),
+    ("frequency", Some("Hz"), FloquetField::Frequency, "Fixed-frame frequency im / (2 pi)"),
+    ("mode", None, FloquetField::Label, "Mode label, e.g. `regressive lag 1`; empty in an unused slot"),
+];
+
+/// The Floquet table's variable names, `floquet[k].<field>` for k = 1..=[`FLOQUET_ENTRIES`],
+/// in value-reference order (made once: the table's names are `&'static str`).
+static FLOQUET_NAMES: std::sync::LazyLock<Vec<String>> = std::sync::LazyLock::new(|| {
+    (1..=FLOQUET_ENTRIES).flat_map(|k| FLOQUET_FIELDS.iter().map(move |(field, ..)| format!("floquet[{k}].{field}"))).collect()
+});
+
+/// Which entry (0-based) and field a Floquet value reference is, if it is one.
+pub fn floquet_slot(vr: u32) -> Option<(usize, FloquetField)> {
+    let i = vr.checked_sub(vr::FIRST_FLOQUET)? as usize;
+    (i < FLOQUET_ENTRIES * FLOQUET_FIELDS.len()).then(|| (i / FLOQUET_FIELDS.len(), FLOQUET_FIELDS[i % FLOQUET_FIELDS.len()].2))
+}
+
+/// The Floquet table's variables (calculated parameters; in `march` mode every slot unused).
+fn floquet_variables() -> impl Iterator<Item = Variable> {
+    FLOQUET_NAMES.iter().zip(FLOQUET_FIELDS.iter().cycle()).zip(vr::FIRST_FLOQUET..).map(|((name, &(_, unit, what, description)), vr)| Variable {
+        name,
+        vr,
+        causality: Causality::CalculatedParameter,
+        variability: Variability::Fixed,
+        kind: match what {
+            FloquetField::Label => Kind::String { start: None },
+            _ => Kind::Real { unit, start: None, min: None, max: None },
+        },
+        description,
+    })
+}
+
 /// Every variable but the Model Exchange states, in value-reference order.
 pub fn common() -> Vec<Variable> {
     let outputs = OUTPUTS.iter().zip(vr::FIRST_OUTPUT..).map(|(&(name, unit, _, description), vr)| Variable {
@@ -265,7 +327,7 @@ pub fn common() -> Vec<Variable> {
         kind: Kind::Real { unit: Some("rad"), start: None, min: None, max: None },
         description,
     });
-    PARAMETERS.iter().copied().chain(INPUTS).chain(outputs).chain(trim).collect()
+    PARAMETERS.iter().copied().chain(INPUTS).chain(outputs).chain(trim).chain(floquet_variables()).collect()
 }
 
 /// A Model Exchange state slot's name, unit and description. Slot layout: per blade `m`
