@@ -67,10 +67,10 @@
     <ScalarVariable name="omega" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Rotor speed; 0 takes the case's">
       <Real unit="rad/s" min="0" max="1000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="log_file" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="MCAP time-history log path; empty: no log (not yet supported)">
+    <ScalarVariable name="log_file" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="MCAP time-history log path (Co-Simulation; trim mode also writes &lt;stem&gt;.floquet.json beside it); empty: no log">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="log_interval" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Time between log records; 0: every communication step">
+    <ScalarVariable name="log_interval" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Time between log records (at the first communication point on or after each multiple); 0: every communication point">
       <Real unit="s" min="0" max="1000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="theta0" valueReference="100" causality="input" variability="continuous" description="Collective pitch at 0.75 R">

@@ -66,10 +66,10 @@
     <Float64 name="azimuth_step" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Internal fixed integration step as an azimuth increment" declaredType="Angle" min="0.0001" max="0.2" start="0.08726646259971647"/>
     <Float64 name="rho" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Air density" declaredType="Density" min="0.01" max="2" start="1.225"/>
     <Float64 name="omega" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Rotor speed; 0 takes the case's" declaredType="AngularVelocity" min="0" max="1000" start="0"/>
-    <String name="log_file" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="MCAP time-history log path; empty: no log (not yet supported)">
+    <String name="log_file" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="MCAP time-history log path (Co-Simulation; trim mode also writes &lt;stem&gt;.floquet.json beside it); empty: no log">
       <Start value=""/>
     </String>
-    <Float64 name="log_interval" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Time between log records; 0: every communication step" declaredType="Time" min="0" max="1000000" start="0"/>
+    <Float64 name="log_interval" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Time between log records (at the first communication point on or after each multiple); 0: every communication point" declaredType="Time" min="0" max="1000000" start="0"/>
     <Float64 name="theta0" valueReference="100" causality="input" variability="continuous" description="Collective pitch at 0.75 R" declaredType="Angle" min="-0.5" max="0.5" start="0.13962634015954636"/>
     <Float64 name="theta1c" valueReference="101" causality="input" variability="continuous" description="Lateral cyclic pitch (cos psi coefficient)" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
     <Float64 name="theta1s" valueReference="102" causality="input" variability="continuous" description="Longitudinal cyclic pitch (sin psi coefficient)" declaredType="Angle" min="-0.5" max="0.5" start="0"/>

@@ -39,7 +39,8 @@ fn the_floquet_table_is_the_clis() {
     let start = format!(r#"{{"mode": 2, "airspeed": {AIRSPEED}}}"#);
     let (fmi2, fmi3) = fmu_common::fmus();
     for fmu in [fmi2, fmi3] {
-        let values: BTreeMap<String, Value> = serde_json::from_str(&fmu_common::run_python(&support::python(), "initialize.py", &[fmu.to_str().unwrap(), &start])).unwrap();
+        let driven: Value = serde_json::from_str(&fmu_common::run_python(&support::python(), "drive.py", &[fmu.to_str().unwrap(), &start, "0", "0.01"])).unwrap();
+        let values: BTreeMap<String, Value> = serde_json::from_value(driven["calculated"].clone()).unwrap();
         let slots = values.keys().filter(|k| k.starts_with("floquet[") && k.ends_with(".mode")).count();
         assert!(slots >= table.len(), "{}: {slots} Floquet slots for {} entries", fmu.display(), table.len());
         let mut largest = 0.0f64;

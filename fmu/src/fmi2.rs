@@ -127,10 +127,16 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     _toleranceDefined: fmi2Boolean,
     _tolerance: fmi2Real,
     startTime: fmi2Real,
-    _stopTimeDefined: fmi2Boolean,
-    _stopTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
 ) -> fmi2Status {
-    unsafe { call(c, "fmi2SetupExperiment", |m| m.instance.setup_experiment(startTime)) }
+    unsafe {
+        call(c, "fmi2SetupExperiment", |m| {
+            m.instance.setup_experiment(startTime)?;
+            m.instance.set_stop_time((stopTimeDefined != 0).then_some(stopTime));
+            Ok(())
+        })
+    }
 }
 
 /// `fmi2EnterInitializationMode` (FMI 2.0).

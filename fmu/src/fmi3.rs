@@ -150,12 +150,13 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
     _toleranceDefined: fmi3Boolean,
     _tolerance: fmi3Float64,
     startTime: fmi3Float64,
-    _stopTimeDefined: fmi3Boolean,
-    _stopTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
 ) -> fmi3Status {
     unsafe {
         call(instance, "fmi3EnterInitializationMode", |m| {
             m.instance.setup_experiment(startTime)?;
+            m.instance.set_stop_time(stopTimeDefined.then_some(stopTime));
             m.instance.enter_initialization()
         })
     }

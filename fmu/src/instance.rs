@@ -12,6 +12,7 @@ use flexrotor::trim::solver::NewtonOptions;
 
 use crate::parameters::{Mode, Parameters, check_real};
 use crate::problem::Problem;
+use crate::run_log::{LogSlot, RunDescription, RunLog, floquet_path, write_floquet};
 use crate::variables::{
     DERIVATIVE_VR, FloquetField, INPUTS, MAX_BLADES, MAX_MODES, OUTPUTS, Output, STATE_SLOTS, STATE_VR, TRIM_RESULTS,
     floquet_slot, vr,
@@ -84,6 +85,12 @@ pub struct Instance {
     trim: [f64; TRIM_RESULTS.len()],
     /// The Floquet table about the trim (`trim` mode), by increasing fixed-frame frequency.
     floquet: Vec<EigenvalueEntry>,
+    /// Advance ratio of the initial airspeed, the trim's in `trim` mode.
+    mu: f64,
+    /// The importer's stop time (s), if it gave one (for the log's metadata).
+    stop_time: Option<f64>,
+    /// The MCAP log while one is open (Co-Simulation with a `log_file`).
+    log: LogSlot,
 }
 
 fn sim_error(context: &str) -> impl Fn(flexrotor::sim::SimError) -> Problem + '_ {
@@ -109,6 +116,9 @@ impl Instance {
             outputs: None,
             trim: [0.0; TRIM_RESULTS.len()],
             floquet: Vec::new(),
+            mu: 0.0,
+            stop_time: None,
+            log: LogSlot::default(),
         }
     }
 
@@ -150,6 +160,12 @@ impl Instance {
         Ok(())
     }
 
+    /// The stop time of FMI 2 `setupExperiment` / FMI 3 `enterInitializationMode`, if the
+    /// importer defined one; it only goes into the log's metadata.
+    pub fn set_stop_time(&mut self, stop_time: Option<f64>) {
+        self.stop_time = stop_time.filter(|t| t.is_finite());
+    }
+
     /// Enters initialization mode.
     pub fn enter_initialization(&mut self) -> Result<(), Problem> {
         self.expect("enterInitializationMode", &[Phase::Instantiated])?;
@@ -158,22 +174,50 @@ impl Instance {
     }
 
     /// Leaves initialization mode: the rotor is built (and trimmed in `trim` mode) if it is not
-    /// yet, and the instance is ready to step (CS) or in event mode (ME).
+    /// yet, the log is opened if `log_file` names one, and the instance is ready to step (CS)
+    /// or in event mode (ME).
     pub fn exit_initialization(&mut self) -> Result<(), Problem> {
         self.expect("exitInitializationMode", &[Phase::Initialization])?;
         self.prepare()?;
+        let logged = self.open_log();
         self.phase = match self.interface {
             Interface::CoSimulation => Phase::StepComplete,
             Interface::ModelExchange => Phase::Event,
         };
+        logged
+    }
+
+    /// Opens the MCAP log of a non-empty `log_file` and logs the initial sample; in `trim`
+    /// mode also writes the Floquet table beside it. Model Exchange writes no log (the
+    /// importer's integrator owns the time steps): a warning.
+    fn open_log(&mut self) -> Result<(), Problem> {
+        let path = self.parameters.log_file.clone();
+        if path.is_empty() {
+            return Ok(());
+        }
+        if self.interface == Interface::ModelExchange {
+            return Err(Problem::warning(format!("`log_file` = \"{path}\": Model Exchange writes no log (Co-Simulation does)")));
+        }
+        let case = self.parameters.case(self.resources.as_deref())?;
+        let options = self.parameters.sim_options();
+        let trimmed = self.parameters.mode() == Mode::Trim;
+        let start = self.time();
+        let duration = self.stop_time.map(|stop| stop - start);
+        let run = RunDescription { case_name: &self.parameters.case, case: &case, options: &options, trimmed, mu: self.mu, duration, interval: self.parameters.log_interval };
+        let mut log = RunLog::create(&path, &run, start)?;
+        log.sample(self.rotor()?)?;
+        self.log = LogSlot(Some(log));
+        if trimmed {
+            write_floquet(&floquet_path(&path), &case, self.mu, &self.floquet)?;
+        }
         Ok(())
     }
 
-    /// Terminates: only getters, reset and free remain.
+    /// Terminates: only getters, reset and free remain. An open log is finished.
     pub fn terminate(&mut self) -> Result<(), Problem> {
         self.expect("terminate", &[Phase::StepComplete, Phase::Event, Phase::ContinuousTime, Phase::Failed])?;
         self.phase = Phase::Terminated;
-        Ok(())
+        self.log.0.take().map_or(Ok(()), RunLog::finish)
     }
 
     /// Marks the instance failed (after a caught panic): only getters, restore, reset, free.
@@ -208,6 +252,7 @@ impl Instance {
             }
         }
         let mut rotor = Rotor::new(&case, &options).map_err(sim_error("cannot build the rotor"))?;
+        self.mu = self.inputs[5] / (case.blade.omega * case.blade.radius);
         self.trim = [0.0; TRIM_RESULTS.len()];
         self.floquet.clear();
         if self.parameters.mode() == Mode::Trim {
@@ -226,8 +271,7 @@ impl Instance {
     /// the Pitt-Peters states when the inflow is Pitt-Peters).
     fn trim_and_analyse(&mut self, case: &flexrotor::case::Case, rotor: &mut Rotor) -> Result<(), Problem> {
         let options = self.parameters.sim_options();
-        let airspeed = self.inputs[5];
-        let mu = airspeed / (case.blade.omega * case.blade.radius);
+        let (airspeed, mu) = (self.inputs[5], self.mu);
         let at = |e: &dyn std::fmt::Display| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}"));
         let problem = TrimProblem::new(case, mu, options.density, options.modes).map_err(|e| at(&e))?;
         let trim = problem.solve(&NewtonOptions { tolerance: TRIM_TOLERANCE, ..NewtonOptions::default() }).map_err(|e| at(&e))?;
@@ -281,12 +325,22 @@ impl Instance {
             return Err(Problem::error(format!("doStep: communicationStepSize = {h} s: must be finite and not negative")));
         }
         self.outputs = None;
-        let result = self.rotor.as_mut().expect("built at initialization").advance(h);
-        if let Err(e) = result {
+        let rotor = self.rotor.as_mut().expect("built at initialization");
+        if let Err(e) = rotor.advance(h) {
             self.phase = Phase::Failed;
             return Err(Problem::error(format!("doStep from t = {current} s by {h} s: {e}")));
         }
-        Ok(())
+        self.log_sample()
+    }
+
+    /// Logs the rotor if a log is open and a sample is due; a failed write closes the log.
+    fn log_sample(&mut self) -> Result<(), Problem> {
+        let (Some(log), Some(rotor)) = (self.log.0.as_mut(), self.rotor.as_ref()) else { return Ok(()) };
+        let result = log.sample(rotor);
+        if result.is_err() {
+            self.log = LogSlot::default();
+        }
+        result
     }
 
     /// Model Exchange: enters event mode.
@@ -520,9 +574,9 @@ impl Instance {
         if saved.interface != self.interface {
             return Err(Problem::error(format!("setFMUstate: a {:?} state given to a {:?} instance", saved.interface, self.interface)));
         }
-        let resources = self.resources.take();
+        let (resources, log) = (self.resources.take(), std::mem::take(&mut self.log));
         *self = saved.clone();
-        self.resources = resources;
+        (self.resources, self.log) = (resources, log);
         Ok(())
     }
 
@@ -609,6 +663,7 @@ impl Instance {
         restored.trim = trim;
         restored.floquet = floquet;
         restored.phase = phase;
+        restored.log = std::mem::take(&mut self.log);
         *self = restored;
         Ok(())
     }

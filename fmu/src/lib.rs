@@ -14,6 +14,7 @@ pub mod instance;
 pub mod model_description;
 pub mod parameters;
 pub mod problem;
+pub mod run_log;
 pub mod snapshot;
 pub mod units;
 pub mod variables;

@@ -154,8 +154,7 @@ impl Parameters {
     }
 
     /// Sets the string parameter `vr`. A `case` is resolved at once, so an unknown case is an
-    /// error here; a `log_file` is kept but answers a warning: the marching model writes no
-    /// MCAP log yet.
+    /// error here; a `log_file` is opened at the end of initialization.
     pub fn set_string(&mut self, vr: u32, value: &str, resources: Option<&Path>) -> Result<(), Problem> {
         match vr {
             vr::CASE => {
@@ -165,11 +164,7 @@ impl Parameters {
             }
             vr::LOG_FILE => {
                 self.log_file = value.to_string();
-                if value.is_empty() {
-                    Ok(())
-                } else {
-                    Err(Problem::warning(format!("`log_file` = \"{value}\": not yet supported, no MCAP log is written")))
-                }
+                Ok(())
             }
             _ => unreachable!("the caller passes string parameters only"),
         }

@@ -180,8 +180,8 @@ pub const PARAMETERS: [Variable; 10] = [
     parameter("azimuth_step", vr::AZIMUTH_STEP, real("rad", flexrotor::sim::DEFAULT_AZIMUTH_STEP, 1e-4, 0.2), "Internal fixed integration step as an azimuth increment"),
     parameter("rho", vr::RHO, real("kg/m3", 1.225, 0.01, 2.0), "Air density"),
     parameter("omega", vr::OMEGA, real("rad/s", 0.0, 0.0, 1000.0), "Rotor speed; 0 takes the case's"),
-    parameter("log_file", vr::LOG_FILE, Kind::String { start: Some("") }, "MCAP time-history log path; empty: no log (not yet supported)"),
-    parameter("log_interval", vr::LOG_INTERVAL, real("s", 0.0, 0.0, 1e6), "Time between log records; 0: every communication step"),
+    parameter("log_file", vr::LOG_FILE, Kind::String { start: Some("") }, "MCAP time-history log path (Co-Simulation; trim mode also writes <stem>.floquet.json beside it); empty: no log"),
+    parameter("log_interval", vr::LOG_INTERVAL, real("s", 0.0, 0.0, 1e6), "Time between log records (at the first communication point on or after each multiple); 0: every communication point"),
 ];
 
 /// The inputs, in `flexrotor::sim::RotorInputs::FIELDS` order.

@@ -102,13 +102,86 @@ fn non_finite_and_out_of_range_values_are_refused_by_name() {
     assert_eq!(p.string(vr::CASE).unwrap(), "baseline");
 }
 
+/// An instance set up like [`ready`] with `log_file` = `log`, up to the end of initialization.
+fn logging(interface: Interface, log: &std::path::Path) -> (Instance, Result<(), flexrotor_fmu::problem::Problem>) {
+    let mut m = Instance::new(interface, None);
+    m.set_integer(vr::N_MODES, 2).unwrap();
+    m.set_real(AIRSPEED, 30.0).unwrap();
+    m.set_string(vr::LOG_FILE, log.to_str().unwrap()).unwrap();
+    m.setup_experiment(0.0).unwrap();
+    m.enter_initialization().unwrap();
+    let exit = m.exit_initialization();
+    (m, exit)
+}
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("flexrotor-fmu-instance-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The thrust of each `/hub_loads` message of a finished log, with its time.
+fn logged_thrust(log: &std::path::Path) -> Vec<(f64, f64)> {
+    let read = flexrotor::log::RunLog::open(log).unwrap();
+    read.messages::<flexrotor::log::HubLoads>(flexrotor::log::TOPIC_HUB_LOADS).unwrap().map(|m| m.unwrap()).map(|m| (m.time_s(), m.message.fz)).collect()
+}
+
 #[test]
-fn a_log_file_is_kept_with_a_warning() {
-    let mut m = Instance::new(Interface::CoSimulation, None);
-    let w = m.set_string(vr::LOG_FILE, "run.mcap").unwrap_err();
+fn a_log_that_cannot_be_opened_is_an_error_naming_the_file() {
+    let (mut m, exit) = logging(Interface::CoSimulation, std::path::Path::new("/nonexistent-folder/run.mcap"));
+    let e = exit.unwrap_err();
+    assert_eq!(e.severity, Severity::Error);
+    assert!(e.message.contains("`log_file` = \"/nonexistent-folder/run.mcap\""), "{}", e.message);
+    // The instance goes on without a log.
+    run(&mut m, 2);
+    m.terminate().unwrap();
+}
+
+#[test]
+fn model_exchange_writes_no_log_and_says_so() {
+    let log = scratch("me").join("me.mcap");
+    let (_, exit) = logging(Interface::ModelExchange, &log);
+    let w = exit.unwrap_err();
     assert_eq!(w.severity, Severity::Warning);
-    assert!(w.message.contains("`log_file` = \"run.mcap\""));
-    assert_eq!(m.string(vr::LOG_FILE).unwrap(), "run.mcap");
+    assert!(w.message.contains("Model Exchange writes no log"), "{}", w.message);
+    assert!(!log.exists());
+}
+
+/// Restoring an earlier state keeps the log open and appending, with no time logged twice:
+/// the steps re-marched up to the last logged time are not logged again. Terminate finishes
+/// the log once; freeing the instance afterwards does not write it again.
+#[test]
+fn a_restored_state_keeps_appending_to_the_log_in_time_order() {
+    let log = scratch("restore").join("restore.mcap");
+    let (mut m, exit) = logging(Interface::CoSimulation, &log);
+    exit.unwrap();
+    let before = run(&mut m, 2);
+    let saved = m.clone();
+    run(&mut m, 3);
+    m.restore(&saved).unwrap();
+    let again = run(&mut m, 5);
+    assert_eq!(before.len() + again.len(), 7);
+    m.terminate().unwrap();
+    let finished = std::fs::read(&log).unwrap();
+    drop(m);
+    assert_eq!(std::fs::read(&log).unwrap(), finished, "freeing after terminate leaves the file alone");
+    let thrust = logged_thrust(&log);
+    let times: Vec<f64> = thrust.iter().map(|(t, _)| *t).collect();
+    assert_eq!(times.len(), 1 + 7, "the initial sample and one per step up to t = 7 steps: {times:?}");
+    assert!(times.windows(2).all(|w| w[0] < w[1]), "{times:?}");
+    // The samples after the rollback are the re-marched run's (the same inputs: the same values).
+    assert_eq!(thrust.last().unwrap().1.to_bits(), again.last().unwrap().0);
+}
+
+/// Freeing an instance without terminate finishes its log.
+#[test]
+fn freeing_an_instance_finishes_its_log() {
+    let log = scratch("free").join("free.mcap");
+    let (mut m, exit) = logging(Interface::CoSimulation, &log);
+    exit.unwrap();
+    run(&mut m, 3);
+    drop(m);
+    assert_eq!(logged_thrust(&log).len(), 4);
 }
 
 #[test]
