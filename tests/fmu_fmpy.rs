@@ -1,6 +1,5 @@
-//! fmpy simulates the FMI 2.0 FMU as Co-Simulation and as Model Exchange and the FMI 3.0 FMU
-//! as Co-Simulation; the runs agree with each other and with the library's own marching
-//! (`flexrotor::sim::Rotor`).
+//! fmpy simulates both FMUs as Co-Simulation and as Model Exchange; the runs agree with each
+//! other and with the library's own marching (`flexrotor::sim::Rotor`).
 
 mod fmu_common;
 mod support;
@@ -90,5 +89,21 @@ fn model_exchange_and_cosimulation_agree() {
     for name in ["hub.Fz", "hub.My", "blade1.tip_flap"] {
         let (d5, d25) = (relative_difference(&coarse[name], &me[name]), relative_difference(&default[name], &me[name]));
         assert!(d5 > 4.0 * d25, "{name}: halving the CS step from 5 deg cut the CS-ME difference only from {d5:e} to {d25:e}");
+    }
+}
+
+/// FMI 3.0 Model Exchange: fmpy's CVode run of the FMI 3.0 FMU is the FMI 2.0 one to the last
+/// bit (the same equations through the same integrator and tolerance), and it agrees with the
+/// FMI 3.0 Co-Simulation at 2.5 deg as the FMI 2.0 pair does above.
+#[test]
+fn fmi3_model_exchange_is_fmi2_model_exchange_and_agrees_with_cosimulation() {
+    let (fmi2, fmi3) = fmu_common::fmus();
+    let me3 = simulate(fmi3, "ModelExchange", START, Some(1e-10));
+    let me2 = simulate(fmi2, "ModelExchange", START, Some(1e-10));
+    let cs3 = simulate(fmi3, "CoSimulation", &with_step(2.5), None);
+    for name in OUTPUTS {
+        assert_eq!(me3[name], me2[name], "{name}: FMI 3.0 ME against FMI 2.0 ME");
+        let d = relative_difference(&cs3[name], &me3[name]);
+        assert!(d < 1e-5, "{name}: FMI 3.0 CS at 2.5 deg and ME differ by {d:e} of the peak");
     }
 }

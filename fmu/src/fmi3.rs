@@ -1,7 +1,7 @@
-//! The FMI 3.0 entry points (Co-Simulation): thin adapters over [`Instance`], like
-//! [`crate::fmi2`]. Every function of `fmi3Functions.h` is exported; those of interfaces or
-//! types the FMU does not provide (Model Exchange, Scheduled Execution, clocks, event mode,
-//! variable types without variables) answer fmi3Error with a message. Signatures are checked
+//! The FMI 3.0 entry points (Co-Simulation and Model Exchange): thin adapters over
+//! [`Instance`], like [`crate::fmi2`]. Every function of `fmi3Functions.h` is exported; those
+//! of interfaces or types the FMU does not provide (Scheduled Execution, clocks, Co-Simulation
+//! event mode, variable types without variables) answer fmi3Error with a message. Signatures are checked
 //! against the header's function-pointer types at compile time (the `signatures` block).
 //!
 //! Safety: each `unsafe` entry point relies on the caller keeping the FMI standard's contract
@@ -17,6 +17,7 @@ use crate::ffi::{self, Boundary, Component, array, array_mut, each, guarded, int
 use crate::instance::{Instance, Interface};
 use crate::model_description::INSTANTIATION_TOKEN;
 use crate::problem::{Problem, Severity};
+use crate::variables::STATE_SLOTS;
 
 /// The importer's FMI 3 log-message callback.
 struct Logger {
@@ -62,20 +63,54 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(instance: fmi3Instance, _loggingOn:
     unsafe { call(instance, "fmi3SetDebugLogging", |_| Ok(())) }
 }
 
+/// A new instance of `interface` behind an instance pointer, after checking the arguments
+/// common to every `fmi3Instantiate...` (`call` names the entry point in a logged error).
+///
+/// # Safety
+/// The strings are null or NUL-terminated (the importer's contract).
+unsafe fn instantiate(
+    logger: Logger,
+    call: &str,
+    interface: Interface,
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
+    check: impl FnOnce() -> Result<(), Problem>,
+) -> fmi3Instance {
+    let made = guarded(|| {
+        // SAFETY: NUL-terminated strings or null, per the standard.
+        unsafe { text(instanceName, "instanceName") }?;
+        let token = unsafe { text(instantiationToken, "instantiationToken") }?;
+        if token != INSTANTIATION_TOKEN {
+            return Err(Problem::error(format!("instantiationToken = {token}: this binary is {INSTANTIATION_TOKEN}")));
+        }
+        check()?;
+        let path = if resourcePath.is_null() { "" } else { unsafe { text(resourcePath, "resourcePath") }? };
+        Ok(Instance::new(interface, resource_folder(path)))
+    });
+    match made {
+        Ok(instance) => into_raw(Component::new(instance, logger)),
+        Err(problem) => {
+            logger.log(Severity::Error, call, &problem.message);
+            std::ptr::null_mut()
+        }
+    }
+}
+
 /// `fmi3InstantiateModelExchange` (FMI 3.0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3InstantiateModelExchange(
-    _instanceName: fmi3String,
-    _instantiationToken: fmi3String,
-    _resourcePath: fmi3String,
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    resourcePath: fmi3String,
     _visible: fmi3Boolean,
     _loggingOn: fmi3Boolean,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
 ) -> fmi3Instance {
     let logger = Logger { callback: logMessage, environment: instanceEnvironment };
-    logger.log(Severity::Error, "fmi3InstantiateModelExchange", "the FMI 3.0 FMU is Co-Simulation only (Model Exchange: FlexRotor.fmu, FMI 2.0)");
-    std::ptr::null_mut()
+    // SAFETY: the importer's strings.
+    unsafe { instantiate(logger, "fmi3InstantiateModelExchange", Interface::ModelExchange, instanceName, instantiationToken, resourcePath, || Ok(())) }
 }
 
 /// `fmi3InstantiateCoSimulation` (FMI 3.0).
@@ -95,26 +130,12 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     _intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     let logger = Logger { callback: logMessage, environment: instanceEnvironment };
-    let made = guarded(|| {
-        // SAFETY: NUL-terminated strings or null, per the standard.
-        unsafe { text(instanceName, "instanceName") }?;
-        let token = unsafe { text(instantiationToken, "instantiationToken") }?;
-        if token != INSTANTIATION_TOKEN {
-            return Err(Problem::error(format!("instantiationToken = {token}: this binary is {INSTANTIATION_TOKEN}")));
-        }
-        if eventModeUsed {
-            return Err(Problem::error("eventModeUsed = true: the FMU has no event mode (hasEventMode is false)"));
-        }
-        let path = if resourcePath.is_null() { "" } else { unsafe { text(resourcePath, "resourcePath") }? };
-        Ok(Instance::new(Interface::CoSimulation, resource_folder(path)))
-    });
-    match made {
-        Ok(instance) => into_raw(Component::new(instance, logger)),
-        Err(problem) => {
-            logger.log(Severity::Error, "fmi3InstantiateCoSimulation", &problem.message);
-            std::ptr::null_mut()
-        }
-    }
+    let check = || match eventModeUsed {
+        true => Err(Problem::error("eventModeUsed = true: the FMU has no Co-Simulation event mode (hasEventMode is false)")),
+        false => Ok(()),
+    };
+    // SAFETY: the importer's strings.
+    unsafe { instantiate(logger, "fmi3InstantiateCoSimulation", Interface::CoSimulation, instanceName, instantiationToken, resourcePath, check) }
 }
 
 /// `fmi3InstantiateScheduledExecution` (FMI 3.0).
@@ -132,7 +153,7 @@ pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
     _unlockPreemption: fmi3UnlockPreemptionCallback,
 ) -> fmi3Instance {
     let logger = Logger { callback: logMessage, environment: instanceEnvironment };
-    logger.log(Severity::Error, "fmi3InstantiateScheduledExecution", "the FMU provides Co-Simulation only");
+    logger.log(Severity::Error, "fmi3InstantiateScheduledExecution", "the FMU provides Co-Simulation and Model Exchange only");
     std::ptr::null_mut()
 }
 
@@ -394,7 +415,6 @@ macro_rules! not_provided {
 }
 
 not_provided!(
-    fmi3EnterEventMode() => "event mode (hasEventMode is false)";
     fmi3GetDirectionalDerivative(
         unknowns: *const fmi3ValueReference, nUnknowns: usize, knowns: *const fmi3ValueReference, nKnowns: usize,
         seed: *const fmi3Float64, nSeed: usize, sensitivity: *mut fmi3Float64, nSensitivity: usize
@@ -416,27 +436,122 @@ not_provided!(
     fmi3SetShiftDecimal(vrs: *const fmi3ValueReference, nvr: usize, shifts: *const fmi3Float64) => "clocks";
     fmi3SetShiftFraction(vrs: *const fmi3ValueReference, nvr: usize, counters: *const fmi3UInt64, resolutions: *const fmi3UInt64) => "clocks";
     fmi3EvaluateDiscreteStates() => "discrete states (there are none)";
-    fmi3UpdateDiscreteStates(
-        discreteStatesNeedUpdate: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean,
-        nominalsOfContinuousStatesChanged: *mut fmi3Boolean, valuesOfContinuousStatesChanged: *mut fmi3Boolean,
-        nextEventTimeDefined: *mut fmi3Boolean, nextEventTime: *mut fmi3Float64
-    ) => "event mode (hasEventMode is false)";
-    fmi3EnterContinuousTimeMode() => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3CompletedIntegratorStep(noSetFMUStatePriorToCurrentPoint: fmi3Boolean, enterEventMode: *mut fmi3Boolean, terminateSimulation: *mut fmi3Boolean)
-        => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3SetTime(time: fmi3Float64) => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3SetContinuousStates(x: *const fmi3Float64, nx: usize) => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3GetContinuousStateDerivatives(derivatives: *mut fmi3Float64, nx: usize) => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3GetEventIndicators(indicators: *mut fmi3Float64, ni: usize) => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3GetContinuousStates(x: *mut fmi3Float64, nx: usize) => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3GetNominalsOfContinuousStates(nominals: *mut fmi3Float64, nx: usize) => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3GetNumberOfEventIndicators(n: *mut usize) => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
-    fmi3GetNumberOfContinuousStates(n: *mut usize) => "Model Exchange (use FlexRotor.fmu, FMI 2.0)";
     fmi3EnterStepMode() => "event mode (hasEventMode is false): the FMU is in step mode after initialization";
     fmi3GetOutputDerivatives(vrs: *const fmi3ValueReference, nvr: usize, orders: *const fmi3Int32, values: *mut fmi3Float64, n: usize)
         => "output derivatives (maxOutputDerivativeOrder is 0)";
     fmi3ActivateModelPartition(clock: fmi3ValueReference, activationTime: fmi3Float64) => "Scheduled Execution";
 );
+
+/// `fmi3EnterEventMode` (FMI 3.0): Model Exchange event mode (Co-Simulation has none).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterEventMode(instance: fmi3Instance) -> fmi3Status {
+    unsafe { call(instance, "fmi3EnterEventMode", |m| m.instance.enter_event_mode()) }
+}
+
+/// `fmi3UpdateDiscreteStates` (FMI 3.0): Model Exchange event mode; there are no discrete
+/// states or events, so every flag is false.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
+    instance: fmi3Instance,
+    discreteStatesNeedUpdate: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+    nominalsOfContinuousStatesChanged: *mut fmi3Boolean,
+    valuesOfContinuousStatesChanged: *mut fmi3Boolean,
+    nextEventTimeDefined: *mut fmi3Boolean,
+    nextEventTime: *mut fmi3Float64,
+) -> fmi3Status {
+    unsafe {
+        call(instance, "fmi3UpdateDiscreteStates", |m| {
+            m.instance.new_discrete_states()?;
+            for (flag, what) in [
+                (discreteStatesNeedUpdate, "discreteStatesNeedUpdate"),
+                (terminateSimulation, "terminateSimulation"),
+                (nominalsOfContinuousStatesChanged, "nominalsOfContinuousStatesChanged"),
+                (valuesOfContinuousStatesChanged, "valuesOfContinuousStatesChanged"),
+                (nextEventTimeDefined, "nextEventTimeDefined"),
+            ] {
+                put(flag, false, what)?;
+            }
+            put(nextEventTime, 0.0, "nextEventTime")
+        })
+    }
+}
+
+/// `fmi3EnterContinuousTimeMode` (FMI 3.0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(instance: fmi3Instance) -> fmi3Status {
+    unsafe { call(instance, "fmi3EnterContinuousTimeMode", |m| m.instance.enter_continuous_time_mode()) }
+}
+
+/// `fmi3CompletedIntegratorStep` (FMI 3.0): nothing to do (no events, no step-end logic).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    instance: fmi3Instance,
+    _noSetFMUStatePriorToCurrentPoint: fmi3Boolean,
+    enterEventMode: *mut fmi3Boolean,
+    terminateSimulation: *mut fmi3Boolean,
+) -> fmi3Status {
+    unsafe {
+        call(instance, "fmi3CompletedIntegratorStep", |_| {
+            put(enterEventMode, false, "enterEventMode")?;
+            put(terminateSimulation, false, "terminateSimulation")
+        })
+    }
+}
+
+/// `fmi3SetTime` (FMI 3.0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetTime(instance: fmi3Instance, time: fmi3Float64) -> fmi3Status {
+    unsafe { call(instance, "fmi3SetTime", |m| m.instance.set_time(time)) }
+}
+
+/// `fmi3SetContinuousStates` (FMI 3.0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetContinuousStates(instance: fmi3Instance, x: *const fmi3Float64, nx: usize) -> fmi3Status {
+    unsafe { call(instance, "fmi3SetContinuousStates", |m| m.instance.set_continuous_states(array(x, nx, "x")?)) }
+}
+
+/// `fmi3GetContinuousStates` (FMI 3.0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStates(instance: fmi3Instance, x: *mut fmi3Float64, nx: usize) -> fmi3Status {
+    unsafe { call(instance, "fmi3GetContinuousStates", |m| m.instance.continuous_states(array_mut(x, nx, "x")?)) }
+}
+
+/// `fmi3GetContinuousStateDerivatives` (FMI 3.0).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetContinuousStateDerivatives(instance: fmi3Instance, derivatives: *mut fmi3Float64, nx: usize) -> fmi3Status {
+    unsafe { call(instance, "fmi3GetContinuousStateDerivatives", |m| m.instance.derivatives(array_mut(derivatives, nx, "derivatives")?)) }
+}
+
+/// `fmi3GetNominalsOfContinuousStates` (FMI 3.0): 1 for every state.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(instance: fmi3Instance, nominals: *mut fmi3Float64, nx: usize) -> fmi3Status {
+    unsafe {
+        call(instance, "fmi3GetNominalsOfContinuousStates", |m| {
+            m.instance.check_state_count(nx)?;
+            array_mut(nominals, nx, "nominals")?.fill(1.0);
+            Ok(())
+        })
+    }
+}
+
+/// `fmi3GetEventIndicators` (FMI 3.0): there are none.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetEventIndicators(instance: fmi3Instance, _indicators: *mut fmi3Float64, ni: usize) -> fmi3Status {
+    unsafe { call(instance, "fmi3GetEventIndicators", |_| if ni == 0 { Ok(()) } else { Err(Problem::error(format!("ni = {ni}: the FMU has no event indicators"))) }) }
+}
+
+/// `fmi3GetNumberOfEventIndicators` (FMI 3.0): 0.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfEventIndicators(instance: fmi3Instance, n: *mut usize) -> fmi3Status {
+    unsafe { call(instance, "fmi3GetNumberOfEventIndicators", |_| put(n, 0, "nEventIndicators")) }
+}
+
+/// `fmi3GetNumberOfContinuousStates` (FMI 3.0): the state slots.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3GetNumberOfContinuousStates(instance: fmi3Instance, n: *mut usize) -> fmi3Status {
+    unsafe { call(instance, "fmi3GetNumberOfContinuousStates", |_| put(n, STATE_SLOTS, "nContinuousStates")) }
+}
 
 /// `fmi3DoStep` (FMI 3.0).
 #[unsafe(no_mangle)]

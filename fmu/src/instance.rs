@@ -405,9 +405,15 @@ impl Instance {
             .collect())
     }
 
+    /// Checks an importer's state count against [`STATE_SLOTS`].
+    pub fn check_state_count(&self, nx: usize) -> Result<(), Problem> {
+        if nx == STATE_SLOTS { Ok(()) } else { Err(Problem::error(format!("nx = {nx}: the FMU has {STATE_SLOTS} continuous states"))) }
+    }
+
     /// Model Exchange: the state slots into `out` (length [`STATE_SLOTS`]).
     pub fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), Problem> {
         self.expect_model_exchange("getContinuousStates")?;
+        self.check_state_count(out.len())?;
         self.state_slots(out)
     }
 
@@ -424,6 +430,7 @@ impl Instance {
     /// Model Exchange: sets the state from the slots (unused slots are ignored).
     pub fn set_continuous_states(&mut self, slots: &[f64]) -> Result<(), Problem> {
         self.expect_model_exchange("setContinuousStates")?;
+        self.check_state_count(slots.len())?;
         self.prepare()?;
         let rotor = self.rotor.as_ref().expect("just prepared");
         let mut x = rotor.state().to_vec();
@@ -441,6 +448,7 @@ impl Instance {
     /// Model Exchange: the state derivatives into `out` (zero for unused slots).
     pub fn derivatives(&mut self, out: &mut [f64]) -> Result<(), Problem> {
         self.expect_model_exchange("getDerivatives")?;
+        self.check_state_count(out.len())?;
         self.derivative_slots(out)
     }
 

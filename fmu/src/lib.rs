@@ -1,6 +1,6 @@
 //! The flexrotor FMU: the marching rotor [`flexrotor::sim::Rotor`] as an FMI 2.0
-//! Co-Simulation and Model Exchange FMU (`FlexRotor.fmu`) and an FMI 3.0 Co-Simulation FMU
-//! (`FlexRotor-fmi3.fmu`), from one shared library (docs/fmu.md).
+//! Co-Simulation and Model Exchange FMU (`FlexRotor.fmu`) and an FMI 3.0 Co-Simulation and
+//! Model Exchange FMU (`FlexRotor-fmi3.fmu`), from one shared library (docs/fmu.md).
 //!
 //! After the FMI Reference FMUs: one variable table ([`variables`]) describes every variable;
 //! the model descriptions ([`model_description`]) are generated from it; an [`instance`] holds

@@ -1,5 +1,5 @@
-//! modelDescription.xml for FMI 2.0 (Co-Simulation and Model Exchange) and FMI 3.0
-//! (Co-Simulation), both generated from the variable table ([`crate::variables`]) and the
+//! modelDescription.xml for FMI 2.0 and FMI 3.0 (each Co-Simulation and Model Exchange), both
+//! generated from the variable table ([`crate::variables`]) and the
 //! units ([`crate::units`]). The generated files are kept in the repository's
 //! `modelDescription/` folder (`cargo run --release -p flexrotor-fmu --bin model-description`
 //! rewrites them; a test fails when they drift).
@@ -82,10 +82,14 @@ pub fn fmi2() -> String {
     x
 }
 
-/// The FMI 3.0 model description (Co-Simulation).
+/// The FMI 3.0 model description (Co-Simulation and Model Exchange).
 pub fn fmi3() -> String {
     let table = common();
     let mut x = header("3.0", &format!("instantiationToken=\"{INSTANTIATION_TOKEN}\""));
+    let _ = writeln!(
+        x,
+        "  <ModelExchange modelIdentifier=\"{MODEL_IDENTIFIER}\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" needsCompletedIntegratorStep=\"false\"/>"
+    );
     let _ = writeln!(
         x,
         "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" canHandleVariableCommunicationStepSize=\"true\" canGetAndSetFMUState=\"true\" canSerializeFMUState=\"true\" canReturnEarlyAfterIntermediateUpdate=\"false\" hasEventMode=\"false\" providesIntermediateUpdate=\"false\"/>"
@@ -102,12 +106,29 @@ pub fn fmi3() -> String {
     for v in &table {
         fmi3_variable(&mut x, v);
     }
+    let states = locals(table.len());
+    for s in &states {
+        let derivative = s.derivative_of.map(|_| format!(" derivative=\"{}\"", s.vr - DERIVATIVE_VR + STATE_VR)).unwrap_or_default();
+        let _ = writeln!(
+            x,
+            "    <Float64 name=\"{}\" valueReference=\"{}\" causality=\"local\" variability=\"continuous\" initial=\"calculated\" description=\"{}\"{}{derivative}/>",
+            escape(&s.name),
+            s.vr,
+            escape(&s.description),
+            optional("declaredType", s.unit.and_then(unit).map(|u| u.quantity)),
+        );
+    }
     x.push_str("  </ModelVariables>\n  <ModelStructure>\n");
     for v in table.iter().filter(|v| v.causality == Causality::Output) {
         let _ = writeln!(x, "    <Output valueReference=\"{}\"/>", v.vr);
     }
-    for v in table.iter().filter(|v| matches!(v.causality, Causality::Output | Causality::CalculatedParameter)) {
-        let _ = writeln!(x, "    <InitialUnknown valueReference=\"{}\"/>", v.vr);
+    let derivatives = states.iter().filter(|s| s.derivative_of.is_some()).map(|s| s.vr);
+    for vr in derivatives.clone() {
+        let _ = writeln!(x, "    <ContinuousStateDerivative valueReference=\"{vr}\"/>");
+    }
+    let calculated = table.iter().filter(|v| matches!(v.causality, Causality::Output | Causality::CalculatedParameter)).map(|v| v.vr);
+    for vr in calculated.chain(states.iter().map(|s| s.vr)) {
+        let _ = writeln!(x, "    <InitialUnknown valueReference=\"{vr}\"/>");
     }
     x.push_str("  </ModelStructure>\n</fmiModelDescription>\n");
     x
