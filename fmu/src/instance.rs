@@ -589,7 +589,7 @@ impl Instance {
     }
 
     /// The FMU state as bytes (FMI `serializeFMUstate`): phase, parameters, inputs, start
-    /// time, trim results, Floquet table, rotor time and state, all bit for bit.
+    /// time, advance ratio, trim results, Floquet table, rotor time and state, all bit for bit.
     pub fn serialize(&self) -> Vec<u8> {
         let mut w = crate::snapshot::Writer::default();
         w.bytes(crate::snapshot::MAGIC);
@@ -604,6 +604,7 @@ impl Instance {
             w.f64(v);
         }
         w.f64s(&self.inputs);
+        w.f64(self.mu);
         w.f64s(&self.trim);
         let numbers: Vec<f64> = self.floquet.iter().flat_map(entry_numbers).collect();
         w.f64s(&numbers);
@@ -636,6 +637,7 @@ impl Instance {
         (p.mode, p.aero, p.inflow, p.n_modes) = (ints[0], ints[1], ints[2], ints[3]);
         (p.azimuth_step, p.rho, p.omega, p.log_interval) = (reals[0], reals[1], reals[2], reals[3]);
         let inputs: [f64; 8] = r.f64s().and_then(|v| v.try_into().ok()).ok_or_else(|| bad("inputs"))?;
+        let mu = r.f64().ok_or_else(|| bad("truncated"))?;
         let trim: [f64; TRIM_RESULTS.len()] = r.f64s().and_then(|v| v.try_into().ok()).ok_or_else(|| bad("trim results"))?;
         let numbers = r.f64s().filter(|v| v.len() % ENTRY_NUMBERS == 0).ok_or_else(|| bad("Floquet table"))?;
         let floquet: Vec<EigenvalueEntry> = numbers
@@ -670,6 +672,7 @@ impl Instance {
         }
         restored.trim = trim;
         restored.floquet = floquet;
+        restored.mu = mu;
         restored.phase = phase;
         restored.log = std::mem::take(&mut self.log);
         *self = restored;
