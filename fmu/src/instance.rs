@@ -5,15 +5,22 @@
 
 use std::path::PathBuf;
 
-use flexrotor::sim::{Rotor, RotorInputs, RotorOutputs};
+use flexrotor::sim::{InflowModel, Rotor, RotorInputs, RotorOutputs};
+use flexrotor::stability::rotor::{self as rotor_stability, EigenvalueEntry, RotorOptions};
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::solver::NewtonOptions;
 
 use crate::parameters::{Mode, Parameters, check_real};
 use crate::problem::Problem;
+use crate::run_log::{LogSlot, RunDescription, RunLog, floquet_path, write_floquet};
 use crate::variables::{
-    DERIVATIVE_VR, INPUTS, MAX_BLADES, MAX_MODES, OUTPUTS, Output, STATE_SLOTS, STATE_VR, TRIM_RESULTS, vr,
+    DERIVATIVE_VR, FloquetField, INPUTS, MAX_BLADES, MAX_MODES, OUTPUTS, Output, STATE_SLOTS, STATE_VR, TRIM_RESULTS,
+    floquet_slot, vr,
 };
+
+/// The trim's Newton tolerance: the one of the CLI's `trim` and `stability` commands, so that
+/// the FMU's trim and Floquet table are theirs.
+const TRIM_TOLERANCE: f64 = 1e-7;
 
 /// Which FMI interface the instance serves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -60,8 +67,8 @@ impl Phase {
     }
 }
 
-/// One instance: parameters, inputs, the marching rotor once initialized, the trim results.
-/// `Clone` is the FMU state of `fmi2GetFMUstate` / `fmi3GetFMUState`.
+/// One instance: parameters, inputs, the marching rotor once initialized, the trim results and
+/// the Floquet table. `Clone` is the FMU state of `fmi2GetFMUstate` / `fmi3GetFMUState`.
 #[derive(Clone)]
 pub struct Instance {
     interface: Interface,
@@ -76,6 +83,14 @@ pub struct Instance {
     /// Outputs at the current time, state and inputs, once asked for.
     outputs: Option<RotorOutputs>,
     trim: [f64; TRIM_RESULTS.len()],
+    /// The Floquet table about the trim (`trim` mode), by increasing fixed-frame frequency.
+    floquet: Vec<EigenvalueEntry>,
+    /// Advance ratio of the initial airspeed, the trim's in `trim` mode.
+    mu: f64,
+    /// The importer's stop time (s), if it gave one (for the log's metadata).
+    stop_time: Option<f64>,
+    /// The MCAP log while one is open (Co-Simulation with a `log_file`).
+    log: LogSlot,
 }
 
 /// Internal steps one `doStep` may march at the most (baseline: 218 s of simulated time, some
@@ -105,6 +120,10 @@ impl Instance {
             built_with: None,
             outputs: None,
             trim: [0.0; TRIM_RESULTS.len()],
+            floquet: Vec::new(),
+            mu: 0.0,
+            stop_time: None,
+            log: LogSlot::default(),
         }
     }
 
@@ -146,6 +165,12 @@ impl Instance {
         Ok(())
     }
 
+    /// The stop time of FMI 2 `setupExperiment` / FMI 3 `enterInitializationMode`, if the
+    /// importer defined one; it only goes into the log's metadata.
+    pub fn set_stop_time(&mut self, stop_time: Option<f64>) {
+        self.stop_time = stop_time.filter(|t| t.is_finite());
+    }
+
     /// Enters initialization mode.
     pub fn enter_initialization(&mut self) -> Result<(), Problem> {
         self.expect("enterInitializationMode", &[Phase::Instantiated])?;
@@ -154,22 +179,50 @@ impl Instance {
     }
 
     /// Leaves initialization mode: the rotor is built (and trimmed in `trim` mode) if it is not
-    /// yet, and the instance is ready to step (CS) or in event mode (ME).
+    /// yet, the log is opened if `log_file` names one, and the instance is ready to step (CS)
+    /// or in event mode (ME).
     pub fn exit_initialization(&mut self) -> Result<(), Problem> {
         self.expect("exitInitializationMode", &[Phase::Initialization])?;
         self.prepare()?;
+        let logged = self.open_log();
         self.phase = match self.interface {
             Interface::CoSimulation => Phase::StepComplete,
             Interface::ModelExchange => Phase::Event,
         };
+        logged
+    }
+
+    /// Opens the MCAP log of a non-empty `log_file` and logs the initial sample; in `trim`
+    /// mode also writes the Floquet table beside it. Model Exchange writes no log (the
+    /// importer's integrator owns the time steps): a warning.
+    fn open_log(&mut self) -> Result<(), Problem> {
+        let path = self.parameters.log_file.clone();
+        if path.is_empty() {
+            return Ok(());
+        }
+        if self.interface == Interface::ModelExchange {
+            return Err(Problem::warning(format!("`log_file` = \"{path}\": Model Exchange writes no log (Co-Simulation does)")));
+        }
+        let case = self.parameters.case(self.resources.as_deref())?;
+        let options = self.parameters.sim_options();
+        let trimmed = self.parameters.mode() == Mode::Trim;
+        let start = self.time();
+        let duration = self.stop_time.map(|stop| stop - start);
+        let run = RunDescription { case_name: &self.parameters.case, case: &case, options: &options, trimmed, mu: self.mu, duration, interval: self.parameters.log_interval };
+        let mut log = RunLog::create(&path, &run, start)?;
+        log.sample(self.rotor()?)?;
+        self.log = LogSlot(Some(log));
+        if trimmed {
+            write_floquet(&floquet_path(&path), &case, self.mu, &self.floquet)?;
+        }
         Ok(())
     }
 
-    /// Terminates: only getters, reset and free remain.
+    /// Terminates: only getters, reset and free remain. An open log is finished.
     pub fn terminate(&mut self) -> Result<(), Problem> {
         self.expect("terminate", &[Phase::StepComplete, Phase::Event, Phase::ContinuousTime, Phase::Failed])?;
         self.phase = Phase::Terminated;
-        Ok(())
+        self.log.0.take().map_or(Ok(()), RunLog::finish)
     }
 
     /// Marks the instance failed (after a caught panic): only getters, restore, reset, free.
@@ -204,20 +257,11 @@ impl Instance {
             }
         }
         let mut rotor = Rotor::new(&case, &options).map_err(sim_error("cannot build the rotor"))?;
+        self.mu = self.inputs[5] / (case.blade.omega * case.blade.radius);
         self.trim = [0.0; TRIM_RESULTS.len()];
+        self.floquet.clear();
         if self.parameters.mode() == Mode::Trim {
-            let airspeed = self.inputs[5];
-            let tip_speed = case.blade.omega * case.blade.radius;
-            let mu = airspeed / tip_speed;
-            let problem = TrimProblem::new(&case, mu, options.density, options.modes)
-                .map_err(|e| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
-            let trim = problem
-                .solve(&NewtonOptions::default())
-                .map_err(|e| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
-            rotor.start_from_trim(&trim).map_err(sim_error("starting from the trim"))?;
-            self.inputs = rotor.inputs().to_array();
-            let c = &trim.controls;
-            self.trim = [c.theta_75, c.theta_1c, c.theta_1s, c.theta_tail, c.alpha_s, c.phi_s];
+            self.trim_and_analyse(&case, &mut rotor)?;
         }
         let x = rotor.state().to_vec();
         rotor.set_state(self.start_time, &x).map_err(sim_error("initial state"))?;
@@ -225,6 +269,33 @@ impl Instance {
         self.built_with = Some(self.parameters.clone());
         self.outputs = None;
         Ok(())
+    }
+
+    /// `trim` mode: the coupled trim at the initial airspeed, the rotor started on it, the
+    /// trimmed controls as inputs, and the whole-rotor Floquet analysis about the trim (with
+    /// the Pitt-Peters states when the inflow is Pitt-Peters).
+    fn trim_and_analyse(&mut self, case: &flexrotor::case::Case, rotor: &mut Rotor) -> Result<(), Problem> {
+        let options = self.parameters.sim_options();
+        let (airspeed, mu) = (self.inputs[5], self.mu);
+        let at = |e: &dyn std::fmt::Display| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}"));
+        let problem = TrimProblem::new(case, mu, options.density, options.modes).map_err(|e| at(&e))?;
+        let trim = problem.solve(&NewtonOptions { tolerance: TRIM_TOLERANCE, ..NewtonOptions::default() }).map_err(|e| at(&e))?;
+        rotor.start_from_trim(&trim).map_err(sim_error("starting from the trim"))?;
+        self.inputs = rotor.inputs().to_array();
+        let c = &trim.controls;
+        self.trim = [c.theta_75, c.theta_1c, c.theta_1s, c.theta_tail, c.alpha_s, c.phi_s];
+        let stability = RotorOptions { dynamic_inflow: options.inflow == InflowModel::PittPeters, ..RotorOptions::default() };
+        let analysis = rotor_stability::analyse(&problem, &trim, &stability)
+            .map_err(|e| Problem::error(format!("Floquet stability about the trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
+        self.floquet = analysis.entries;
+        Ok(())
+    }
+
+    /// The Floquet table about the trim (empty in `march` mode), by increasing fixed-frame
+    /// frequency; the FMU exposes its first [`crate::variables::FLOQUET_ENTRIES`] entries.
+    pub fn floquet(&mut self) -> Result<&[EigenvalueEntry], Problem> {
+        self.prepare_if_initializing()?;
+        Ok(&self.floquet)
     }
 
     fn apply_inputs(&mut self) -> Result<(), Problem> {
@@ -268,12 +339,21 @@ impl Instance {
             )));
         }
         self.outputs = None;
-        let result = rotor.advance(h);
-        if let Err(e) = result {
+        if let Err(e) = rotor.advance(h) {
             self.phase = Phase::Failed;
             return Err(Problem::error(format!("doStep from t = {current} s by {h} s: {e}")));
         }
-        Ok(())
+        self.log_sample()
+    }
+
+    /// Logs the rotor if a log is open and a sample is due; a failed write closes the log.
+    fn log_sample(&mut self) -> Result<(), Problem> {
+        let (Some(log), Some(rotor)) = (self.log.0.as_mut(), self.rotor.as_ref()) else { return Ok(()) };
+        let result = log.sample(rotor);
+        if result.is_err() {
+            self.log = LogSlot::default();
+        }
+        result
     }
 
     /// Model Exchange: enters event mode.
@@ -338,9 +418,15 @@ impl Instance {
             .collect())
     }
 
+    /// Checks an importer's state count against [`STATE_SLOTS`].
+    pub fn check_state_count(&self, nx: usize) -> Result<(), Problem> {
+        if nx == STATE_SLOTS { Ok(()) } else { Err(Problem::error(format!("nx = {nx}: the FMU has {STATE_SLOTS} continuous states"))) }
+    }
+
     /// Model Exchange: the state slots into `out` (length [`STATE_SLOTS`]).
     pub fn continuous_states(&mut self, out: &mut [f64]) -> Result<(), Problem> {
         self.expect_model_exchange("getContinuousStates")?;
+        self.check_state_count(out.len())?;
         self.state_slots(out)
     }
 
@@ -357,6 +443,7 @@ impl Instance {
     /// Model Exchange: sets the state from the slots (unused slots are ignored).
     pub fn set_continuous_states(&mut self, slots: &[f64]) -> Result<(), Problem> {
         self.expect_model_exchange("setContinuousStates")?;
+        self.check_state_count(slots.len())?;
         self.prepare()?;
         let rotor = self.rotor.as_ref().expect("just prepared");
         let mut x = rotor.state().to_vec();
@@ -374,6 +461,7 @@ impl Instance {
     /// Model Exchange: the state derivatives into `out` (zero for unused slots).
     pub fn derivatives(&mut self, out: &mut [f64]) -> Result<(), Problem> {
         self.expect_model_exchange("getDerivatives")?;
+        self.check_state_count(out.len())?;
         self.derivative_slots(out)
     }
 
@@ -417,6 +505,15 @@ impl Instance {
             _ if (vr::FIRST_TRIM..vr::FIRST_TRIM + TRIM_RESULTS.len() as u32).contains(&vr) => {
                 self.prepare_if_initializing()?;
                 Ok(self.trim[(vr - vr::FIRST_TRIM) as usize])
+            }
+            _ if floquet_slot(vr).is_some_and(|(_, field)| field != FloquetField::Label) => {
+                let (k, field) = floquet_slot(vr).expect("just checked");
+                Ok(self.floquet()?.get(k).map_or(0.0, |e| match field {
+                    FloquetField::Real => e.real,
+                    FloquetField::Imag => e.imag,
+                    FloquetField::Damping => e.damping_ratio,
+                    FloquetField::Frequency | FloquetField::Label => e.frequency_hz,
+                }))
             }
             _ if (STATE_VR..STATE_VR + STATE_SLOTS as u32).contains(&vr) => {
                 let mut x = vec![0.0; STATE_SLOTS];
@@ -474,8 +571,12 @@ impl Instance {
         self.parameters.set_integer(vr, value)
     }
 
-    /// Value of the string variable `vr`.
-    pub fn string(&self, vr: u32) -> Result<&str, Problem> {
+    /// Value of the string variable `vr`: a parameter or a Floquet mode label (empty in an
+    /// unused slot).
+    pub fn string(&mut self, vr: u32) -> Result<&str, Problem> {
+        if let Some((k, FloquetField::Label)) = floquet_slot(vr) {
+            return Ok(self.floquet()?.get(k).map_or("", |e| e.label.as_str()));
+        }
         self.parameters.string(vr).ok_or_else(|| unknown("string", vr))
     }
 
@@ -494,14 +595,14 @@ impl Instance {
         if saved.interface != self.interface {
             return Err(Problem::error(format!("setFMUstate: a {:?} state given to a {:?} instance", saved.interface, self.interface)));
         }
-        let resources = self.resources.take();
+        let (resources, log) = (self.resources.take(), std::mem::take(&mut self.log));
         *self = saved.clone();
-        self.resources = resources;
+        (self.resources, self.log) = (resources, log);
         Ok(())
     }
 
     /// The FMU state as bytes (FMI `serializeFMUstate`): phase, parameters, inputs, start
-    /// time, trim results, rotor time and state, all bit for bit.
+    /// time, advance ratio, trim results, Floquet table, rotor time and state, all bit for bit.
     pub fn serialize(&self) -> Vec<u8> {
         let mut w = crate::snapshot::Writer::default();
         w.bytes(crate::snapshot::MAGIC);
@@ -516,7 +617,11 @@ impl Instance {
             w.f64(v);
         }
         w.f64s(&self.inputs);
+        w.f64(self.mu);
         w.f64s(&self.trim);
+        let numbers: Vec<f64> = self.floquet.iter().flat_map(entry_numbers).collect();
+        w.f64s(&numbers);
+        self.floquet.iter().for_each(|e| w.string(&e.label));
         match &self.rotor {
             Some(rotor) => {
                 w.u8(1);
@@ -545,7 +650,14 @@ impl Instance {
         (p.mode, p.aero, p.inflow, p.n_modes) = (ints[0], ints[1], ints[2], ints[3]);
         (p.azimuth_step, p.rho, p.omega, p.log_interval) = (reals[0], reals[1], reals[2], reals[3]);
         let inputs: [f64; 8] = r.f64s().and_then(|v| v.try_into().ok()).ok_or_else(|| bad("inputs"))?;
+        let mu = r.f64().ok_or_else(|| bad("truncated"))?;
         let trim: [f64; TRIM_RESULTS.len()] = r.f64s().and_then(|v| v.try_into().ok()).ok_or_else(|| bad("trim results"))?;
+        let numbers = r.f64s().filter(|v| v.len() % ENTRY_NUMBERS == 0).ok_or_else(|| bad("Floquet table"))?;
+        let floquet: Vec<EigenvalueEntry> = numbers
+            .chunks(ENTRY_NUMBERS)
+            .map(|n| r.string().map(|label| entry_from_numbers(label, n)))
+            .collect::<Option<_>>()
+            .ok_or_else(|| bad("Floquet labels"))?;
         let rotor_state = match r.u8().ok_or_else(|| bad("truncated"))? {
             1 => Some((r.f64().ok_or_else(|| bad("truncated"))?, r.f64s().ok_or_else(|| bad("rotor state"))?)),
             _ => None,
@@ -572,9 +684,34 @@ impl Instance {
             restored.apply_inputs()?;
         }
         restored.trim = trim;
+        restored.floquet = floquet;
+        restored.mu = mu;
         restored.phase = phase;
+        restored.log = std::mem::take(&mut self.log);
         *self = restored;
         Ok(())
+    }
+}
+
+/// Numbers of a Floquet entry in the serialized state.
+const ENTRY_NUMBERS: usize = 7;
+
+/// A Floquet entry's numbers, in the order [`entry_from_numbers`] reads them.
+fn entry_numbers(e: &EigenvalueEntry) -> [f64; ENTRY_NUMBERS] {
+    [e.real, e.imag, e.damping_ratio, e.frequency_hz, e.frequency_rotating_per_rev, e.decay_rate_per_rev, e.participation]
+}
+
+/// The Floquet entry of a label and the numbers of [`entry_numbers`].
+fn entry_from_numbers(label: String, n: &[f64]) -> EigenvalueEntry {
+    EigenvalueEntry {
+        label,
+        real: n[0],
+        imag: n[1],
+        damping_ratio: n[2],
+        frequency_hz: n[3],
+        frequency_rotating_per_rev: n[4],
+        decay_rate_per_rev: n[5],
+        participation: n[6],
     }
 }
 
