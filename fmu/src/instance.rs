@@ -98,6 +98,10 @@ pub struct Instance {
 /// run for hours, and the instance stays ready to step.
 pub const MAX_STEPS_PER_DO_STEP: f64 = 1e5;
 
+fn rotor_missing() -> Problem {
+    Problem::error("the rotor exists from initialization on")
+}
+
 fn sim_error(context: &str) -> impl Fn(flexrotor::sim::SimError) -> Problem + '_ {
     move |e| Problem::error(format!("{context}: {e}"))
 }
@@ -210,7 +214,7 @@ impl Instance {
         let duration = self.stop_time.map(|stop| stop - start);
         let run = RunDescription { case_name: &self.parameters.case, case: &case, options: &options, trimmed, mu: self.mu, duration, interval: self.parameters.log_interval };
         let mut log = RunLog::create(&path, &run, start)?;
-        log.sample(self.rotor()?)?;
+        log.sample(self.rotor_mut()?)?;
         self.log = LogSlot(Some(log));
         if trimmed {
             write_floquet(&floquet_path(&path), &case, self.mu, &self.floquet)?;
@@ -308,7 +312,11 @@ impl Instance {
     }
 
     fn rotor(&self) -> Result<&Rotor, Problem> {
-        self.rotor.as_ref().ok_or_else(|| Problem::error("the rotor exists from initialization on"))
+        self.rotor.as_ref().ok_or_else(rotor_missing)
+    }
+
+    fn rotor_mut(&mut self) -> Result<&mut Rotor, Problem> {
+        self.rotor.as_mut().ok_or_else(rotor_missing)
     }
 
     fn outputs(&mut self) -> Result<&RotorOutputs, Problem> {
@@ -348,7 +356,7 @@ impl Instance {
 
     /// Logs the rotor if a log is open and a sample is due; a failed write closes the log.
     fn log_sample(&mut self) -> Result<(), Problem> {
-        let (Some(log), Some(rotor)) = (self.log.0.as_mut(), self.rotor.as_ref()) else { return Ok(()) };
+        let (Some(log), Some(rotor)) = (self.log.0.as_mut(), self.rotor.as_mut()) else { return Ok(()) };
         let result = log.sample(rotor);
         if result.is_err() {
             self.log = LogSlot::default();

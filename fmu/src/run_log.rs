@@ -87,7 +87,7 @@ impl RunLog {
 
     /// Logs the rotor if its time has reached the next grid time (and lies past the last sample,
     /// so that a restored earlier FMU state does not log a time twice).
-    pub fn sample(&mut self, rotor: &Rotor) -> Result<(), Problem> {
+    pub fn sample(&mut self, rotor: &mut Rotor) -> Result<(), Problem> {
         let t = rotor.time();
         let slack = GRID_SLACK * t.abs().max(1.0);
         if self.last.is_some_and(|last| t <= last) || t < self.next - slack {
