@@ -5,10 +5,9 @@
 
 use std::path::Path;
 
-use flexrotor::case::Case;
 use flexrotor::loads::harmonics::harmonic;
 use flexrotor::trim::coupled::{AeroModel, TrimProblem, TrimSolution};
-use flexrotor::trim::solver::NewtonOptions;
+use flexrotor::validation::{Settings, trim_options};
 use plotters::prelude::*;
 
 /// Azimuth samples over one revolution.
@@ -59,14 +58,13 @@ impl BladeHistories {
     }
 }
 
-/// Trims `name` at `mu` with C_T/sigma = 0.07 (the paper's figures) and the given
-/// aerodynamics, and samples it.
-pub fn trimmed_histories(name: &str, mu: f64, aero: AeroModel) -> Result<BladeHistories, String> {
-    let case = Case::resolve(name).map_err(|e| e.to_string())?;
-    let mut problem = TrimProblem::new(&case, mu, 1.225, 8).map_err(|e| e.to_string())?;
+/// Trims the built-in case `name` at `mu` with C_T/sigma = 0.07 (the paper's figures) and the
+/// given aerodynamics, in the discretization of `settings`, and samples it.
+pub fn trimmed_histories(name: &str, mu: f64, aero: AeroModel, settings: &Settings) -> Result<BladeHistories, String> {
+    let mut problem = settings.trim_problem(name, mu)?;
     problem.set_thrust_over_solidity(0.07).map_err(|e| e.to_string())?;
     problem.aero = aero;
-    let s = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() }).map_err(|e| format!("{name}: {e}"))?;
+    let s = problem.solve(&trim_options()).map_err(|e| format!("{name}: {e}"))?;
     Ok(BladeHistories::new(name, &problem, &s))
 }
 

@@ -1,15 +1,17 @@
-//! `flexrotor paper [--out DIR]`: the paper's tables reproduced from the built-in cases, as
-//! Markdown and JSON files. Each stage of the analysis chain adds its tables and figures here.
+//! `flexrotor paper [--out DIR] [--quick]`: the paper's tables and figures reproduced from the
+//! built-in cases, as Markdown, SVG, CSV and JSON files. The trims and stability points run once,
+//! all on all cores, and feed both the figures and the validation sections of the report.
 
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 use flexrotor::case::{BUILTIN_CASES, Case};
 use flexrotor::section::report::SectionReport;
-
 use flexrotor::trim::coupled::AeroModel;
+use flexrotor::validation::{self, Data, Settings};
 use rayon::prelude::*;
 
-use super::{CommandResult, figures, modes};
+use super::{CommandResult, figures, modes, stability};
 
 /// Arguments of `flexrotor paper`.
 #[derive(clap::Args)]
@@ -17,34 +19,75 @@ pub struct PaperArgs {
     /// Output folder (created if missing).
     #[arg(long, default_value = "out/paper")]
     out: PathBuf,
+    /// A reduced run through the same code (5 modes, 4 time elements, mu = 0 and 0.35 only, a
+    /// coarse fan diagram), for tests: the files of the full report, not its numbers.
+    #[arg(long)]
+    quick: bool,
 }
 
-/// Writes the report into the output folder.
+/// Writes the report into the output folder; progress and the time of each stage on stderr.
 pub fn run(args: &PaperArgs) -> CommandResult {
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
-    let mut sections = Vec::new();
-    for builtin in BUILTIN_CASES {
-        eprintln!("section analysis: {}", builtin.name);
-        let case = Case::resolve(builtin.name)?;
-        let name = &case.blade.element_sections[0];
-        sections.push(SectionReport::new(&case.name, name, &case.build_section(name)?));
-    }
-    write(&args.out.join("sections.json"), &serde_json::to_string_pretty(&sections)?)?;
-    let mut figures = fan_figure(&args.out)?;
-    figures += &forward_flight_figures(&args.out)?;
+    let settings = if args.quick { Settings::quick() } else { Settings::full() };
+    let started = Instant::now();
+    let done = |stage: &str| eprintln!("[{:6.1} s] {stage}", started.elapsed().as_secs_f64());
+    eprintln!("trims and stability points of the validation, {FIGURE_JOBS} trims of the figures, sections and fan on {} threads", rayon::current_num_threads());
+    let ((data, histories), light) = rayon::join(
+        || {
+            rayon::join(
+                || {
+                    let data = validation::compute(&settings);
+                    done("validation trims and stability points");
+                    data
+                },
+                || {
+                    let histories = forward_flight_histories(&settings);
+                    done("forward-flight trims for the figures");
+                    histories
+                },
+            )
+        },
+        || {
+            let light = light_stages(&args.out, args.quick);
+            done("sections and fan diagram");
+            light
+        },
+    );
     let mut report = String::from("# flexrotor: Smith & Chopra (1993) reproduced\n\n");
+    if args.quick {
+        report += &format!(
+            "**Reduced run (`--quick`)**: {} modes, {} time elements, mu = {:?}; the files of the report, not its numbers.\n\n",
+            settings.modes, settings.time_elements, settings.trim_mu
+        );
+    }
     report += "Section properties of every built-in case are in `sections.json` (SI, fields as in docs/section.md).\n\n";
-    report += &figures;
-    report += &flexrotor::validation::document()?.replacen("# Validation\n", "", 1);
+    report += &light?;
+    report += &forward_flight_figures(&args.out, &histories?)?;
+    report += &lag_damping_figures(&args.out, &data)?;
+    done("figures");
+    report += &validation::document_from(&data)?.replacen("# Validation\n", "", 1);
+    done("validation document");
     write(&args.out.join("report.md"), &report)?;
     eprintln!("wrote {}", args.out.join("report.md").display());
     Ok(())
 }
 
-/// The baseline blade's fan diagram from 0 to 110% of the nominal rotor speed.
-fn fan_figure(out: &Path) -> Result<String, Box<dyn std::error::Error>> {
+/// The section properties (`sections.json`) and the fan diagram, with their Markdown.
+fn light_stages(out: &Path, quick: bool) -> Result<String, String> {
+    let mut sections = Vec::new();
+    for builtin in BUILTIN_CASES {
+        let case = Case::resolve(builtin.name).map_err(|e| e.to_string())?;
+        let name = &case.blade.element_sections[0];
+        sections.push(SectionReport::new(&case.name, name, &case.build_section(name).map_err(|e| format!("{}: {e}", case.name))?));
+    }
+    write(&out.join("sections.json"), &serde_json::to_string_pretty(&sections).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    fan_figure(out, if quick { 4 } else { 22 }).map_err(|e| e.to_string())
+}
+
+/// The baseline blade's fan diagram from 0 to 110% of the nominal rotor speed in `steps` steps.
+fn fan_figure(out: &Path, steps: usize) -> Result<String, Box<dyn std::error::Error>> {
     let nominal = flexrotor::units::rad_per_s_to_rpm(Case::resolve("baseline")?.blade.omega);
-    let rpm: Vec<f64> = (0..=22).map(|k| 1.1 * nominal * k as f64 / 22.0).collect();
+    let rpm: Vec<f64> = (0..=steps).map(|k| 1.1 * nominal * k as f64 / steps as f64).collect();
     let report = modes::fan_report("baseline", rpm, 6, false)?;
     let path = out.join("fan_baseline.svg");
     modes::draw_fan(&report, &path.to_string_lossy())?;
@@ -64,13 +107,21 @@ const COMPARISONS: [Comparison; 3] = [
     ("fig11_12", "antisymmetric and pretwisted baseline", &["antisymmetric", "baseline_twisted"]),
 ];
 
+/// Trims of the figures: the blades with quasi-steady aerodynamics and the baseline with
+/// Leishman-Beddoes.
+const FIGURE_JOBS: usize = FIGURE_BLADES.len() + 1;
+
+/// The blades of the forward-flight figures trimmed at mu = 0.35, C_T/sigma = 0.07, in the order
+/// of [`FIGURE_BLADES`], then the baseline with Leishman-Beddoes; on all cores.
+fn forward_flight_histories(settings: &Settings) -> Result<Vec<figures::BladeHistories>, String> {
+    let jobs: Vec<(&str, AeroModel)> = FIGURE_BLADES.iter().map(|b| (*b, AeroModel::QuasiSteady)).chain([("baseline", AeroModel::LeishmanBeddoes)]).collect();
+    jobs.par_iter().map(|(b, aero)| figures::trimmed_histories(b, 0.35, *aero, settings)).collect()
+}
+
 /// The paper's Figs. 3-6, 8, 9, 11 and 12 as SVG (tip deflections, root moments and shears, 4/rev
 /// hub loads), quasi-steady against Leishman-Beddoes for the baseline, their data as CSV, and the
-/// Markdown that shows them. The trims run on all cores.
-fn forward_flight_figures(out: &Path) -> Result<String, Box<dyn std::error::Error>> {
-    eprintln!("trimming {} blades at mu = 0.35 (and the baseline with Leishman-Beddoes) for the figures", FIGURE_BLADES.len());
-    let jobs: Vec<(&str, AeroModel)> = FIGURE_BLADES.iter().map(|b| (*b, AeroModel::QuasiSteady)).chain([("baseline", AeroModel::LeishmanBeddoes)]).collect();
-    let histories = jobs.par_iter().map(|(b, aero)| figures::trimmed_histories(b, 0.35, *aero)).collect::<Result<Vec<_>, String>>()?;
+/// Markdown that shows them.
+fn forward_flight_figures(out: &Path, histories: &[figures::BladeHistories]) -> Result<String, Box<dyn std::error::Error>> {
     let (quasi_steady, unsteady) = histories.split_at(FIGURE_BLADES.len());
     write_csv(&out.join("forward_flight_mu035.csv"), quasi_steady)?;
     let pick = |names: &[&str]| names.iter().filter_map(|n| quasi_steady.iter().find(|h| h.name == *n)).collect::<Vec<_>>();
@@ -112,6 +163,62 @@ fn unsteady_comparison(quasi_steady: &figures::BladeHistories, unsteady: &figure
         md += &format!("| {name} | {q:.4} | {u:.4} | {:+.0}% |\n", 100.0 * (u / q - 1.0));
     }
     md + "\n![4/rev hub loads, QS and LB](hub_4p_qs_vs_lb.svg)\n\n"
+}
+
+/// The lag-damping figures: file, title and blades (the antisymmetric blade beside the
+/// pretwisted baseline, as the paper compares them).
+const LAG_FIGURES: [(&str, &str, &[&str]); 2] = [
+    ("fig7_lag_damping.svg", "Fig. 7: regressive lag decay rate, baseline, symmetric A and B", &["baseline", "symmetric_a", "symmetric_b"]),
+    ("fig10_lag_damping.svg", "Fig. 10: baseline, symmetric C, antisymmetric and the pretwisted baseline", &["baseline", "symmetric_c", "antisymmetric", "baseline_twisted"]),
+];
+
+/// What Smith & Chopra (1993) say of each tailored blade's lag damping against its comparison
+/// blade, quoted with where it is said.
+const LAG_STATEMENTS: [(&str, &str); 4] = [
+    ("symmetric_a", "\"Symmetric case A is stabilizing in hover; however, as the forward speed increases, this blade becomes less stable than the baseline case.\" (text of Fig. 7)"),
+    ("symmetric_b", "\"The stability margins of the symmetric B blade are decreased.\" (text of Fig. 7)"),
+    (
+        "symmetric_c",
+        "\"significantly more stable than the baseline blade throughout the entire range of vehicle forward speeds\" (text of Fig. 10); \"more than 300% increases in lag mode damping\" (conclusion 4; abstract: \"increased 300%\")",
+    ),
+    ("antisymmetric", "\"the stability margin of the antisymmetric blade is decreased over the entire range of flight speeds\" (text of Figs. 10-12)"),
+];
+
+/// The paper's Figs. 7 and 10 (regressive lag decay rate against mu) as SVG from the validation's
+/// stability points, their data as CSV, and a table of the changes beside the paper's words.
+fn lag_damping_figures(out: &Path, data: &Data) -> Result<String, Box<dyn std::error::Error>> {
+    let mu = &data.settings.lag_mu;
+    let comparison = |blade: &str| validation::stability::BLADES.iter().find(|b| b.0 == blade).map_or("", |b| b.1);
+    let change = |blade: &str, m: f64| -> Result<f64, String> { Ok(100.0 * (data.lag_decay(blade, m)? / data.lag_decay(comparison(blade), m)? - 1.0)) };
+    let mut md = String::from(
+        "## Lag damping against advance ratio (paper Figs. 7 and 10)\n\nRegressive lag decay rate (1/s, positive \
+         is stable) of the whole rotor trimmed at the Table 2 gross weight (C_T/sigma = 0.069; the paper's \
+         figures are at 0.07): Floquet analysis in multiblade coordinates with Pitt-Peters inflow, the \
+         points of section 4 below (computed once for both).\n\n",
+    );
+    for (file, title, blades) in LAG_FIGURES {
+        let curves: Vec<(String, Vec<(f64, f64)>)> = blades.iter().map(|b| (b.to_string(), mu.iter().filter_map(|&m| data.lag_decay(b, m).ok().map(|d| (m, d))).collect())).collect();
+        stability::draw_lag_damping(&out.join(file), title, &curves)?;
+        md += &format!("![{title}]({file})\n\n");
+    }
+    let mut csv = String::from("case,mu,regressive_lag_decay_per_s,comparison_case,change_percent\n");
+    for (blade, reference, _) in validation::stability::BLADES {
+        for &m in mu {
+            let cell = |v: Result<f64, String>| v.map_or(String::new(), |v| format!("{v:.6}"));
+            csv += &format!("{blade},{m:.2},{},{reference},{}\n", cell(data.lag_decay(blade, m)), if reference.is_empty() { String::new() } else { cell(change(blade, m)) });
+        }
+    }
+    write(&out.join("lag_damping.csv"), &csv)?;
+    let (first, last) = (mu[0], mu[mu.len() - 1]);
+    md += &format!("Change of the decay rate against the comparison blade (data: `lag_damping.csv`):\n\n| blade | against | mu = {first:.2} | mu = {last:.2} | range over mu | the paper |\n|---|---|---|---|---|---|\n");
+    for (blade, statement) in LAG_STATEMENTS {
+        let changes: Vec<f64> = mu.iter().filter_map(|&m| change(blade, m).ok()).collect();
+        let cell = |m: f64| change(blade, m).map_or("no result".to_string(), |c| format!("{c:+.0}%"));
+        let (low, high) = changes.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), c| (a.min(*c), b.max(*c)));
+        let range = if changes.is_empty() { "no result".to_string() } else { format!("{low:+.0}% to {high:+.0}% ({} of {} points)", changes.len(), mu.len()) };
+        md += &format!("| {blade} | {} | {} | {} | {range} | {statement} |\n", comparison(blade), cell(first), cell(last));
+    }
+    Ok(md + "\n")
 }
 
 /// The sampled histories as CSV, one row per blade and azimuth (nondimensional as in the figures).

@@ -4,15 +4,14 @@
 
 use std::fmt::Write;
 
-use crate::case::Case;
+use super::Data;
 use crate::loads::harmonics::harmonic;
 use crate::trim::coupled::{TrimProblem, TrimSolution};
-use crate::trim::solver::NewtonOptions;
 
 /// The spars of the paper (Table 3) and the pretwisted comparison blade.
-const BLADES: [&str; 6] = ["baseline", "symmetric_a", "symmetric_b", "symmetric_c", "antisymmetric", "baseline_twisted"];
-/// Advance ratios of the sweep.
-const MU: [f64; 8] = [0.0, 0.05, 0.10, 0.15, 0.20, 0.25, 0.30, 0.35];
+pub(super) const BLADES: [&str; 6] = ["baseline", "symmetric_a", "symmetric_b", "symmetric_c", "antisymmetric", "baseline_twisted"];
+/// The blade trimmed only at the high-speed point (the comparison of the 4/rev hub loads).
+pub(super) const HIGH_SPEED_ONLY: &str = "baseline_twisted";
 
 /// One trimmed point, reduced to what the tables show.
 struct Point {
@@ -23,12 +22,6 @@ struct Point {
     /// 4/rev amplitudes of the six hub loads over the steady Fz (forces) and Mz (moments).
     four_per_rev: [f64; 6],
     controls_deg: [f64; 5],
-}
-
-fn trim_point(case: &Case, mu: f64) -> Result<Point, String> {
-    let problem = TrimProblem::new(case, mu, 1.225, 8).map_err(|e| e.to_string())?;
-    let s = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() }).map_err(|e| e.to_string())?;
-    Ok(summarize(&problem, &s))
 }
 
 fn summarize(problem: &TrimProblem, s: &TrimSolution) -> Point {
@@ -55,39 +48,41 @@ fn summarize(problem: &TrimProblem, s: &TrimSolution) -> Point {
     }
 }
 
-/// Trims of one blade over the sweep (for the pretwisted comparison blade only mu = 0.35); a
-/// point that fails keeps its error message.
-fn sweep(name: &str) -> Result<Vec<(f64, Result<Point, String>)>, String> {
-    let case = Case::resolve(name).map_err(|e| e.to_string())?;
-    let mus: &[f64] = if name == "baseline_twisted" { &[0.35] } else { &MU };
-    Ok(mus.iter().map(|&mu| (mu, trim_point(&case, mu))).collect())
+/// The trims of one blade over the sweep (for the pretwisted comparison blade only the
+/// high-speed point), each reduced to a [`Point`] or its error message.
+fn sweep(data: &Data, name: &str) -> Vec<(f64, Result<Point, String>)> {
+    let mus = &data.settings.trim_mu;
+    let mus = if name == HIGH_SPEED_ONLY { &mus[mus.len() - 1..] } else { &mus[..] };
+    let point = |mu: f64| match data.point(name, mu).map(|p| &p.trim) {
+        Some(Ok((problem, solution))) => Ok(summarize(problem, solution)),
+        Some(Err(e)) => Err(e.clone()),
+        None => Err(format!("{name} at mu = {mu}: not computed")),
+    };
+    mus.iter().map(|&mu| (mu, point(mu))).collect()
 }
 
-/// The point at mu = 0.35 of a sweep, if it converged.
+/// The high-speed point (the last advance ratio) of a sweep, if it converged.
 fn at_high_speed(points: &[(f64, Result<Point, String>)]) -> Option<&Point> {
     points.last().and_then(|(_, p)| p.as_ref().ok())
 }
 
-/// The trim tables as Markdown; the sweeps run in parallel threads.
-pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
-    let results: Vec<Result<Vec<(f64, Result<Point, String>)>, String>> =
-        std::thread::scope(|scope| BLADES.iter().map(|b| scope.spawn(move || sweep(b))).collect::<Vec<_>>().into_iter().map(|h| h.join().unwrap_or_else(|_| Err("trim thread panicked".into()))).collect());
-    let mut sweeps = Vec::new();
-    for r in results {
-        sweeps.push(r?);
-    }
-    let mut out = String::from(
+/// The trim tables as Markdown.
+pub(super) fn markdown(data: &Data) -> String {
+    let sweeps: Vec<_> = BLADES.iter().map(|b| sweep(data, b)).collect();
+    let mu = &data.settings.trim_mu;
+    let mut out = format!(
         "## 3. Coupled propulsive trim\n\n\
          Free-flight propulsive trim of the paper's helicopter (Table 2: W = 5800 lb at sea level, \
-         C_T/sigma = 0.069) with the elastic blades (8 modes, 6 fourth-order time elements, \
+         C_T/sigma = 0.069) with the elastic blades ({} modes, {} fourth-order time elements, \
          quasi-steady aerodynamics, Drees inflow), every equation's residual below 1e-7 (forces over \
          W, moments over W R). Newton iterations and main rotor power (kW) at each advance ratio:\n\n| blade |",
+        data.settings.modes, data.settings.time_elements
     );
-    for mu in MU {
+    for mu in mu {
         let _ = write!(out, " mu = {mu:.2} |");
     }
     out += "\n|---|";
-    out += &"---|".repeat(MU.len());
+    out += &"---|".repeat(mu.len());
     out += "\n";
     let mut failures = Vec::new();
     for (name, points) in BLADES.iter().zip(&sweeps).take(5) {
@@ -116,7 +111,7 @@ pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
     }
     out += &twist_table(&sweeps);
     out += &forward_flight_table(&sweeps);
-    Ok(out)
+    out
 }
 
 fn twist_table(sweeps: &[Vec<(f64, Result<Point, String>)>]) -> String {
