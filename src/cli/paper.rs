@@ -30,28 +30,15 @@ pub fn run(args: &PaperArgs) -> CommandResult {
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     let settings = if args.quick { Settings::quick() } else { Settings::full() };
     let started = Instant::now();
-    let done = |stage: &str| eprintln!("[{:6.1} s] {stage}", started.elapsed().as_secs_f64());
     eprintln!("trims and stability points of the validation, {FIGURE_JOBS} trims of the figures, sections and fan on {} threads", rayon::current_num_threads());
     let ((data, histories), light) = rayon::join(
         || {
             rayon::join(
-                || {
-                    let data = validation::compute(&settings);
-                    done("validation trims and stability points");
-                    data
-                },
-                || {
-                    let histories = forward_flight_histories(&settings);
-                    done("forward-flight trims for the figures");
-                    histories
-                },
+                || timed(started, "validation trims and stability points", || validation::compute(&settings)),
+                || timed(started, "forward-flight trims for the figures", || forward_flight_histories(&settings)),
             )
         },
-        || {
-            let light = light_stages(&args.out, args.quick);
-            done("sections and fan diagram");
-            light
-        },
+        || timed(started, "sections and fan diagram", || light_stages(&args.out, args.quick)),
     );
     let mut report = String::from("# flexrotor: Smith & Chopra (1993) reproduced\n\n");
     if args.quick {
@@ -62,14 +49,20 @@ pub fn run(args: &PaperArgs) -> CommandResult {
     }
     report += "Section properties of every built-in case are in `sections.json` (SI, fields as in docs/section.md).\n\n";
     report += &light?;
-    report += &forward_flight_figures(&args.out, &histories?)?;
-    report += &lag_damping_figures(&args.out, &data)?;
-    done("figures");
-    report += &validation::document_from(&data)?.replacen("# Validation\n", "", 1);
-    done("validation document");
+    report += &timed(started, "figures", || -> Result<String, Box<dyn std::error::Error>> {
+        Ok(forward_flight_figures(&args.out, &histories?)? + &lag_damping_figures(&args.out, &data)?)
+    })?;
+    report += &timed(started, "validation document", || validation::document_from(&data))?.replacen("# Validation\n", "", 1);
     write(&args.out.join("report.md"), &report)?;
     eprintln!("wrote {}", args.out.join("report.md").display());
     Ok(())
+}
+
+/// Runs one stage and reports on stderr, when it ends, the time since `started`.
+fn timed<T>(started: Instant, stage: &str, run: impl FnOnce() -> T) -> T {
+    let value = run();
+    eprintln!("[{:6.1} s] {stage}", started.elapsed().as_secs_f64());
+    value
 }
 
 /// The section properties (`sections.json`) and the fan diagram, with their Markdown.
