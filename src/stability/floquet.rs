@@ -17,7 +17,8 @@
 //! period-averaged system `A0 = (1/T) int A dt` whose eigenvector it resembles most (modal
 //! assurance criterion): the usual resolution for weakly periodic rotor systems.
 
-use faer::{Mat, c64};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, MatMut, MatRef, Par, c64, unzip, zip};
 
 /// Settings of the monodromy integration.
 #[derive(Clone, Debug, PartialEq)]
@@ -99,6 +100,24 @@ pub fn analyse_symmetric<F>(n: usize, period: f64, symmetry: Option<&Mat<f64>>, 
 where
     F: FnMut(f64, &mut Mat<f64>),
 {
+    let mut a = Mat::<f64>::zeros(n, n);
+    analyse_with_product(n, period, symmetry, options, |t, x, out| {
+        a.fill(0.0);
+        fill_a(t, &mut a);
+        matmul(out, Accum::Replace, a.as_ref(), x, 1.0, Par::Seq);
+    })
+}
+
+/// [`analyse_symmetric`] for a system given by its product: `product(t, x, out)` writes
+/// `A(t) x` into `out` (both n x n), so that a caller can exploit the structure of A (e.g. the
+/// identity block of a second-order system) instead of filling it. The integration evaluates
+/// the product at the times `k h / 2` of the step `h`, in increasing order within a period,
+/// the middle of each step twice in a row and the end of a step again as the start of the
+/// next: a caller whose A is costly may keep the last A(t) and reuse it while t is unchanged.
+pub fn analyse_with_product<F>(n: usize, period: f64, symmetry: Option<&Mat<f64>>, options: &FloquetOptions, mut product: F) -> Result<FloquetAnalysis, StabilityError>
+where
+    F: FnMut(f64, MatRef<'_, f64>, MatMut<'_, f64>),
+{
     if symmetry.is_some_and(|s| s.nrows() != n || s.ncols() != n) {
         return Err(StabilityError::Input(format!("the symmetry matrix must be {n} x {n}")));
     }
@@ -107,14 +126,15 @@ where
             "Floquet analysis needs n > 0 states (got {n}), a positive period (got {period}) and at least one segment and step"
         )));
     }
+    let mut workspace = Workspace::new(n);
     let mut steps = options.initial_steps.div_ceil(options.segments) * options.segments;
-    let mut coarse = monodromy(n, period, steps, options.segments, &mut fill_a);
+    let mut coarse = monodromy(period, steps, options.segments, &mut workspace, &mut product);
     loop {
-        let fine = monodromy(n, period, 2 * steps, options.segments, &mut fill_a);
+        let fine = monodromy(period, 2 * steps, options.segments, &mut workspace, &mut product);
         let estimate = max_abs(&(&fine - &coarse)) / 15.0 / max_abs(&fine).max(1.0);
         steps *= 2;
         if estimate <= options.tolerance {
-            return decompose(n, period, symmetry, fine, steps, estimate, &mut fill_a);
+            return decompose(n, period, symmetry, fine, steps, estimate, &mut product);
         }
         if 2 * steps > options.max_steps {
             return Err(StabilityError::NotConverged { estimate, steps, tolerance: options.tolerance });
@@ -136,47 +156,71 @@ fn max_abs(m: &Mat<f64>) -> f64 {
     worst
 }
 
-/// Phi(T) as the product of the segments' transition matrices, RK4 with `steps` steps per period.
-fn monodromy<F: FnMut(f64, &mut Mat<f64>)>(n: usize, period: f64, steps: usize, segments: usize, fill_a: &mut F) -> Mat<f64> {
+/// The matrices of one Runge-Kutta integration, kept across steps and step counts.
+struct Workspace {
+    phi: Mat<f64>,
+    stage: Mat<f64>,
+    slope: Mat<f64>,
+    sum: Mat<f64>,
+}
+
+impl Workspace {
+    fn new(n: usize) -> Self {
+        Self { phi: Mat::zeros(n, n), stage: Mat::zeros(n, n), slope: Mat::zeros(n, n), sum: Mat::zeros(n, n) }
+    }
+}
+
+/// `y = x + s k`, entrywise.
+fn axpy_into(mut y: MatMut<'_, f64>, x: MatRef<'_, f64>, s: f64, k: MatRef<'_, f64>) {
+    zip!(y.as_mut(), x, k).for_each(|unzip!(y, x, k)| *y = *x + s * *k);
+}
+
+/// Phi(T) as the product of the segments' transition matrices, RK4 with `steps` steps per
+/// period. The stage times are `(k + 0.5) h` and `(k + 1) h` so that the end of one step is
+/// bitwise the start of the next.
+fn monodromy<F: FnMut(f64, MatRef<'_, f64>, MatMut<'_, f64>)>(period: f64, steps: usize, segments: usize, w: &mut Workspace, product: &mut F) -> Mat<f64> {
+    let n = w.phi.nrows();
     let h = period / steps as f64;
     let per_segment = steps / segments;
-    let mut a = Mat::<f64>::zeros(n, n);
-    let mut eval = |t: f64, phi: &Mat<f64>| {
-        a.fill(0.0);
-        fill_a(t, &mut a);
-        &a * phi
-    };
     let mut total = Mat::<f64>::identity(n, n);
+    let Workspace { phi, stage, slope, sum } = w;
     for segment in 0..segments {
-        let mut phi = Mat::<f64>::identity(n, n);
+        phi.copy_from(Mat::<f64>::identity(n, n));
         for step in 0..per_segment {
-            let t = (segment * per_segment + step) as f64 * h;
-            let k1 = eval(t, &phi);
-            let k2 = eval(t + 0.5 * h, &(&phi + &k1 * (0.5 * h)));
-            let k3 = eval(t + 0.5 * h, &(&phi + &k2 * (0.5 * h)));
-            let k4 = eval(t + h, &(&phi + &k3 * h));
-            phi = &phi + (&k1 + &k2 * 2.0 + &k3 * 2.0 + &k4) * (h / 6.0);
+            let k = (segment * per_segment + step) as f64;
+            let (start, middle, end) = (k * h, (k + 0.5) * h, (k + 1.0) * h);
+            product(start, phi.as_ref(), slope.as_mut());
+            sum.copy_from(&*slope);
+            axpy_into(stage.as_mut(), phi.as_ref(), 0.5 * h, slope.as_ref());
+            product(middle, stage.as_ref(), slope.as_mut());
+            zip!(sum.as_mut(), slope.as_ref()).for_each(|unzip!(s, k)| *s += 2.0 * *k);
+            axpy_into(stage.as_mut(), phi.as_ref(), 0.5 * h, slope.as_ref());
+            product(middle, stage.as_ref(), slope.as_mut());
+            zip!(sum.as_mut(), slope.as_ref()).for_each(|unzip!(s, k)| *s += 2.0 * *k);
+            axpy_into(stage.as_mut(), phi.as_ref(), h, slope.as_ref());
+            product(end, stage.as_ref(), slope.as_mut());
+            zip!(phi.as_mut(), sum.as_ref(), slope.as_ref()).for_each(|unzip!(p, s, k)| *p += h / 6.0 * (*s + *k));
         }
-        total = &phi * &total;
+        total = &*phi * &total;
     }
     total
 }
 
-fn decompose<F: FnMut(f64, &mut Mat<f64>)>(
+fn decompose<F: FnMut(f64, MatRef<'_, f64>, MatMut<'_, f64>)>(
     n: usize,
     period: f64,
     symmetry: Option<&Mat<f64>>,
     monodromy: Mat<f64>,
     steps: usize,
     error_estimate: f64,
-    fill_a: &mut F,
+    product: &mut F,
 ) -> Result<FloquetAnalysis, StabilityError> {
     let (monodromy, averaged) = match symmetry {
         Some(s) => {
-            let averaged = averaged_matrix(n, period, steps, fill_a);
+            let averaged = averaged_matrix(n, period, steps, product);
             (s * &monodromy, (&averaged + s * &averaged * s) * 0.5)
         }
-        None => (monodromy, averaged_matrix(n, period, steps, fill_a)),
+        None => (monodromy, averaged_matrix(n, period, steps, product)),
     };
     let eigen = monodromy.eigen().map_err(|_| StabilityError::Eigen { what: "monodromy" })?;
     let averaged_eigen = averaged.eigen().map_err(|_| StabilityError::Eigen { what: "period-averaged" })?;
@@ -195,13 +239,13 @@ fn decompose<F: FnMut(f64, &mut Mat<f64>)>(
 
 /// `(1/T) int_0^T A dt` by the midpoint rule with the integration's steps, at most
 /// [`AVERAGING_POINTS`] (spectrally accurate for a smooth periodic A).
-fn averaged_matrix<F: FnMut(f64, &mut Mat<f64>)>(n: usize, period: f64, steps: usize, fill_a: &mut F) -> Mat<f64> {
+fn averaged_matrix<F: FnMut(f64, MatRef<'_, f64>, MatMut<'_, f64>)>(n: usize, period: f64, steps: usize, product: &mut F) -> Mat<f64> {
     let steps = steps.min(AVERAGING_POINTS);
     let mut sum = Mat::<f64>::zeros(n, n);
     let mut a = Mat::<f64>::zeros(n, n);
+    let identity = Mat::<f64>::identity(n, n);
     for k in 0..steps {
-        a.fill(0.0);
-        fill_a((k as f64 + 0.5) * period / steps as f64, &mut a);
+        product((k as f64 + 0.5) * period / steps as f64, identity.as_ref(), a.as_mut());
         sum += &a;
     }
     sum * (1.0 / steps as f64)

@@ -94,8 +94,8 @@ impl Trigonometric {
         out.fill(0.0);
         for (h, (a, b)) in self.coefficients.iter().enumerate() {
             let (sin, cos) = (h as f64 * psi).sin_cos();
-            for i in 0..out.len() {
-                out[i] += a[i] * cos + b[i] * sin;
+            for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
+                *o += a * cos + b * sin;
             }
         }
     }

@@ -18,7 +18,8 @@
 //! times Omega they are in 1/s.
 
 use faer::linalg::solvers::Solve;
-use faer::{Mat, c64};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, MatMut, MatRef, Par, c64};
 use serde::Serialize;
 
 use super::floquet::{self, FloquetAnalysis, FloquetOptions, StabilityError};
@@ -258,40 +259,46 @@ impl RotorModel {
         })
     }
 
-    /// `A(psi)` as the trigonometric interpolant in `h psi` (h from [`Self::harmonic`]) through
+    /// The product `A(psi) X` (per rev) through the trigonometric interpolant in `h psi` (h
+    /// from [`Self::harmonic`]) of the rows of A below the displacement rows, through
     /// `1 + (S + 5) / h` samples over `2 pi / h` (S the blade's samples per rev): exact, since
     /// the blade matrices are trigonometric polynomials of degree S/2, the multiblade and
     /// inflow-shape factors add at most 2, and only multiples of h per rev survive in the fixed
-    /// frame.
-    fn interpolated(&self) -> impl Fn(f64, &mut Mat<f64>) + '_ {
+    /// frame. The displacement rows `b' = b'` are the identity on the rate states, applied as a
+    /// copy; the interpolated rows are kept for the last psi asked (the Floquet integration
+    /// asks for each step's middle twice and its end again as the next start).
+    fn product(&self) -> impl FnMut(f64, MatRef<'_, f64>, MatMut<'_, f64>) + '_ {
         let n = self.states();
+        let nb = self.mbc.blades() * self.blade.dofs();
+        let rows = n - nb;
         let harmonic = self.harmonic();
         let count = 1 + (self.blade.samples() + 5) / harmonic;
+        let mut a = Mat::<f64>::zeros(n, n);
         let values: Vec<Vec<f64>> = (0..count)
             .map(|k| {
-                let mut a = Mat::<f64>::zeros(n, n);
+                a.fill(0.0);
                 self.fill(std::f64::consts::TAU / harmonic as f64 * k as f64 / count as f64, &mut a);
-                (0..n * n).map(|i| a[(i % n, i / n)]).collect()
+                (0..n).flat_map(|j| (nb..n).map(move |i| (i, j))).map(|(i, j)| a[(i, j)]).collect()
             })
             .collect();
         let series = Trigonometric::new(&values);
-        let mut flat = vec![0.0; n * n];
-        let flat = std::cell::RefCell::new(std::mem::take(&mut flat));
-        move |psi: f64, a: &mut Mat<f64>| {
-            let mut flat = flat.borrow_mut();
-            series.at(psi * harmonic as f64, &mut flat);
-            for j in 0..n {
-                for i in 0..n {
-                    a[(i, j)] = flat[j * n + i];
-                }
+        let mut flat = vec![0.0; rows * n];
+        let mut dynamic = Mat::<f64>::zeros(rows, n);
+        let mut last = f64::NAN;
+        move |psi: f64, x: MatRef<'_, f64>, mut out: MatMut<'_, f64>| {
+            if psi != last {
+                series.at(psi * harmonic as f64, &mut flat);
+                dynamic.copy_from(MatRef::from_column_major_slice(&flat, rows, n));
+                last = psi;
             }
+            out.as_mut().subrows_mut(0, nb).copy_from(x.subrows(nb, nb));
+            matmul(out.subrows_mut(nb, rows), Accum::Replace, dynamic.as_ref(), x, 1.0, Par::Seq);
         }
     }
 
     /// Floquet analysis over the fixed-frame period and the labelled eigenvalues.
     pub fn stability(&self, options: &FloquetOptions) -> Result<RotorStability, StabilityError> {
-        let system = self.interpolated();
-        let analysis = floquet::analyse_symmetric(self.states(), self.period(), Some(&self.symmetry()), options, |psi, a| system(psi, a))?;
+        let analysis = floquet::analyse_with_product(self.states(), self.period(), Some(&self.symmetry()), options, self.product())?;
         let omega = self.blade.omega;
         let radius = self.blade.radius;
         let layout = Layout {
