@@ -1,12 +1,16 @@
 //! Validation of the rotor stability: the regressive lag decay rate against mu for the five
 //! spars and the pretwisted comparison blade, beside the trends of Smith & Chopra 1993
-//! (Figs. 7 and 10 and their text).
+//! (Figs. 7 and 10 and their text); and the nonlinear time-domain check of the Floquet
+//! regressive lag decay rate.
 
+use std::f64::consts::TAU;
 use std::fmt::Write;
 
 use rayon::prelude::*;
 
+use crate::beam::ModeLabel;
 use crate::case::Case;
+use crate::sim::{Rotor, SimOptions};
 use crate::stability::rotor::{self, RotorOptions};
 use crate::trim::coupled::TrimProblem;
 use crate::trim::solver::NewtonOptions;
@@ -31,6 +35,103 @@ pub fn regressive_lag_decay(name: &str, mu: f64, options: &RotorOptions) -> Resu
     let trim = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() }).map_err(|e| e.to_string())?;
     rotor::analyse(&problem, &trim, options).map_err(|e| e.to_string())?.regressive_lag_decay().ok_or_else(|| "no regressive lag mode identified".into())
 }
+
+/// Revolutions the nonlinear rotor marches unperturbed from the trim before the perturbation
+/// (the fast flap and inflow transient of the start dies out; the slow lag transient cancels
+/// in the difference of the two runs).
+const SETTLE_REVOLUTIONS: usize = 6;
+/// Revolutions after the perturbation left out of the fit: the flap and inflow modes that the
+/// pattern excites through the coupling decay at 11 1/s and faster.
+const SKIPPED_REVOLUTIONS: usize = 3;
+/// Revolutions marched after the perturbation.
+const MARCHED_REVOLUTIONS: usize = 24;
+
+/// The nonlinear time-domain check of one case: the regressive lag decay rate of the
+/// marching rotor beside the Floquet result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MarchedDecay {
+    /// Real part of the Floquet regressive lag exponent (1/s).
+    pub floquet: f64,
+    /// Its rotating-frame frequency (per rev), the frequency of the perturbation pattern.
+    pub rotating_frequency: f64,
+    /// The marched decay rate (1/s, real part, as `floquet`) for each perturbation amplitude.
+    pub marched: Vec<f64>,
+}
+
+/// Trims `name` at `mu` (sea level, 8 modes), finds the Floquet regressive lag exponent
+/// ([`rotor::analyse`], default options), and marches the nonlinear rotor ([`Rotor`],
+/// quasi-steady aerodynamics, Pitt-Peters inflow, default step) from the trim: after
+/// [`SETTLE_REVOLUTIONS`], a copy is perturbed by the regressive lag pattern `zeta_m = a
+/// cos(nu Omega t + phi_m)` in the first lag mode of every blade (phi_m its azimuth, nu the
+/// Floquet rotating frequency, a each of `amplitudes`, unit-mass modal coordinate), and both are
+/// marched [`MARCHED_REVOLUTIONS`]. The difference of the two runs is the perturbation; its
+/// regressive lag multiblade coordinate `(zeta_1c, zeta_1s) = (2/N) sum_m zeta_m (cos psi_m,
+/// sin psi_m)` is sampled every quarter revolution (the four-bladed rotor's fixed-frame period,
+/// so that the periodic part of the Floquet mode is the same at each sample) and the decay rate
+/// is the least-squares slope of `ln |(zeta_1c, zeta_1s)|` after [`SKIPPED_REVOLUTIONS`].
+pub fn marched_regressive_lag_decay(name: &str, mu: f64, amplitudes: &[f64]) -> Result<MarchedDecay, String> {
+    let case = Case::resolve(name).map_err(|e| e.to_string())?;
+    let problem = TrimProblem::new(&case, mu, 1.225, 8).map_err(|e| e.to_string())?;
+    let trim = problem.solve(&NewtonOptions { tolerance: 1e-9, ..NewtonOptions::default() }).map_err(|e| e.to_string())?;
+    let floquet = rotor::analyse(&problem, &trim, &RotorOptions::default()).map_err(|e| e.to_string())?;
+    let lag = floquet.find("regressive lag 1").ok_or("no regressive lag mode identified")?.clone();
+    let lag_mode = problem.blade.modes.modes.iter().position(|m| m.label == ModeLabel::Lag && m.index == 1).ok_or("the blade has no lag mode")?;
+    let mut reference = Rotor::new(&case, &SimOptions::default()).map_err(|e| e.to_string())?;
+    reference.start_from_trim(&trim).map_err(|e| e.to_string())?;
+    let quarter = TAU / reference.omega() / 4.0;
+    reference.advance(4.0 * SETTLE_REVOLUTIONS as f64 * quarter).map_err(|e| e.to_string())?;
+    let marched = amplitudes
+        .iter()
+        .map(|&a| march_perturbation(reference.clone(), problem.blades, lag_mode, (a, lag.frequency_rotating_per_rev), quarter))
+        .collect::<Result<Vec<f64>, _>>()?;
+    Ok(MarchedDecay { floquet: lag.real, rotating_frequency: lag.frequency_rotating_per_rev, marched })
+}
+
+/// The decay rate (1/s) of the regressive lag pattern of amplitude `a` and rotating frequency
+/// `nu` (per rev) in mode `mode` of each of the `blades`, added to `reference`, against
+/// `reference` marched alongside, sampled every `quarter` (s).
+fn march_perturbation(mut reference: Rotor, blades: usize, mode: usize, (a, nu): (f64, f64), quarter: f64) -> Result<f64, String> {
+    let modes = reference.modal_coordinates(0).len();
+    let omega = reference.omega();
+    let mut perturbed = reference.clone();
+    let mut x = perturbed.state().to_vec();
+    for m in 0..blades {
+        let phi = perturbed.blade_azimuth(m);
+        x[2 * modes * m + mode] += a * phi.cos();
+        x[2 * modes * m + modes + mode] -= a * nu * omega * phi.sin();
+    }
+    perturbed.set_state(reference.time(), &x).map_err(|e| e.to_string())?;
+    let (mut times, mut logs) = (Vec::new(), Vec::new());
+    for sample in 0..=4 * MARCHED_REVOLUTIONS {
+        if sample >= 4 * SKIPPED_REVOLUTIONS {
+            let (mut c, mut s) = (0.0, 0.0);
+            for m in 0..blades {
+                let (sin, cos) = reference.blade_azimuth(m).sin_cos();
+                let d = perturbed.modal_coordinates(m)[mode] - reference.modal_coordinates(m)[mode];
+                c += 2.0 / blades as f64 * d * cos;
+                s += 2.0 / blades as f64 * d * sin;
+            }
+            times.push(sample as f64 * quarter);
+            logs.push(c.hypot(s).ln());
+        }
+        reference.advance(quarter).map_err(|e| e.to_string())?;
+        perturbed.advance(quarter).map_err(|e| e.to_string())?;
+    }
+    Ok(slope(&times, &logs))
+}
+
+/// Least-squares slope of `y` against `x`.
+fn slope(x: &[f64], y: &[f64]) -> f64 {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxy: f64 = x.iter().zip(y).map(|(a, b)| (a - mx) * (b - my)).sum();
+    let sxx: f64 = x.iter().map(|a| (a - mx) * (a - mx)).sum();
+    sxy / sxx
+}
+
+/// Amplitudes of the time-domain check's perturbation (unit-mass modal coordinate): two, a
+/// decade apart, so that agreement shows the perturbation is in the linear range.
+pub const MARCH_AMPLITUDES: [f64; 2] = [1e-3, 1e-2];
 
 /// The lag stability section as Markdown; the points run on all cores.
 pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
@@ -95,6 +196,18 @@ pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
     if !failures.is_empty() {
         out += "\nA missing point is a trim that did not converge (section 3).\n";
     }
+    let check = marched_regressive_lag_decay("baseline", 0.35, &MARCH_AMPLITUDES)?;
+    let _ = write!(
+        out,
+        "\nNonlinear time-domain check (issue 6): the marching rotor (`sim`, quasi-steady, Pitt-Peters, 5 deg step) \
+         of the baseline from its mu = 0.35 trim, perturbed by a regressive lag pattern at the Floquet frequency \
+         ({:.4}/rev rotating) minus the unperturbed run, decays at",
+        check.rotating_frequency
+    );
+    for (a, m) in MARCH_AMPLITUDES.iter().zip(&check.marched) {
+        let _ = write!(out, " {:.4} 1/s (amplitude {a:.0e}, {:+.2}%),", -m, 100.0 * (m / check.floquet - 1.0));
+    }
+    let _ = writeln!(out, " against the Floquet {:.4} 1/s (docs/stability.md says why they differ).", -check.floquet);
     out += "\nSymmetric A: the paper finds its lag damping above the baseline's in hover and below it at \
             high speed; ours is above everywhere, its advantage shrinking with speed. Not explained yet; \
             docs/stability.md lists what was checked.\n\n";
