@@ -209,8 +209,11 @@ pub(super) fn markdown() -> Result<String, Box<dyn std::error::Error>> {
     }
     let _ = writeln!(out, " against the Floquet {:.4} 1/s (docs/stability.md says why they differ).", -check.floquet);
     out += "\nSymmetric A: the paper finds its lag damping above the baseline's in hover and below it at \
-            high speed; ours is above everywhere, its advantage shrinking with speed. Not explained yet; \
-            docs/stability.md lists what was checked.\n\n";
+            high speed; ours is above everywhere, its advantage shrinking with speed. The difference from the \
+            baseline is all the pitch-flap coupling K45 (without it A is within 2% of the baseline; without the \
+            extension-lag shear K12 nothing changes), its sign is the paper's (1.6 deg nose-up tip twist in \
+            hover), and without dynamic inflow the advantage falls to +7% at mu = 0.35; the ingredient behind the \
+            paper's crossover is not identified (docs/stability.md, \"Symmetric A: what we found\").\n\n";
     Ok(out)
 }
 
