@@ -84,6 +84,9 @@ pub struct Data {
     pub settings: Settings,
     /// The points, each (blade, mu) once.
     pub points: Vec<TrimPoint>,
+    /// The nonlinear time-domain check of the baseline's regressive lag decay at mu = 0.35
+    /// (8 modes whatever the settings), or why it failed.
+    pub marched_lag: Result<stability::MarchedDecay, String>,
 }
 
 impl Data {
@@ -112,8 +115,11 @@ pub fn compute(settings: &Settings) -> Data {
         mus.dedup();
         jobs.extend(mus.into_iter().map(|mu| (blade, mu, settings.lag_mu.contains(&mu) && stability::BLADES.iter().any(|b| b.0 == blade))));
     }
-    let points = jobs.into_par_iter().map(|(blade, mu, lag)| trim_point(settings, blade, mu, lag)).collect();
-    Data { settings: settings.clone(), points }
+    let (points, marched_lag) = rayon::join(
+        || jobs.into_par_iter().map(|(blade, mu, lag)| trim_point(settings, blade, mu, lag)).collect(),
+        || stability::marched_regressive_lag_decay("baseline", 0.35, &stability::MARCH_AMPLITUDES),
+    );
+    Data { settings: settings.clone(), points, marched_lag }
 }
 
 fn trim_point(settings: &Settings, blade: &'static str, mu: f64, lag: bool) -> TrimPoint {
