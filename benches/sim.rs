@@ -1,6 +1,7 @@
 //! The time-marching rotor: one revolution of the paper's baseline (8 modes, quasi-steady aero,
 //! Pitt-Peters inflow, 4 blades, the default azimuth step) from its mu = 0.35 trim,
-//! without and with MCAP logging at the CLI's default interval (0.01 s), single thread. The
+//! without and with MCAP logging at the CLI's default interval (0.01 s), and with the
+//! Leishman-Beddoes lag states (started from the quasi-steady trim's response), single thread. The
 //! real-time factor (simulated seconds per wall second) is one revolution's period (0.157 s)
 //! over the time per iteration; it is also printed from a timed 5-revolution run.
 
@@ -10,7 +11,7 @@ use std::io::Cursor;
 use criterion::{Criterion, criterion_group, criterion_main};
 use flexrotor::case::Case;
 use flexrotor::log::{LogOptions, RunInfo, RunLogger, log_rotor};
-use flexrotor::sim::{Rotor, SimOptions};
+use flexrotor::sim::{AeroModel, Rotor, SimOptions};
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::solver::NewtonOptions;
 
@@ -48,6 +49,20 @@ fn sim(c: &mut Criterion) {
                 rotor.advance(LOG_INTERVAL).unwrap();
             }
             logger.finish().unwrap()
+        })
+    });
+    let lb_options = SimOptions { aero: AeroModel::LeishmanBeddoes, ..SimOptions::default() };
+    let mut lb_start = Rotor::new(&case, &lb_options).unwrap();
+    lb_start.start_from_trim(&trim).unwrap();
+    let mut timed = lb_start.clone();
+    let clock = std::time::Instant::now();
+    timed.advance(5.0 * period).unwrap();
+    eprintln!("Leishman-Beddoes states: {:.1} simulated seconds per wall second", 5.0 * period / clock.elapsed().as_secs_f64());
+    group.bench_function("one revolution, Leishman-Beddoes states", |b| {
+        b.iter(|| {
+            let mut rotor = lb_start.clone();
+            rotor.advance(period).unwrap();
+            rotor
         })
     });
     group.finish();

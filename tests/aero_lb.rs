@@ -85,11 +85,21 @@ fn harmonic(samples: &[(f64, f64)], omega: f64) -> Complex<f64> {
 /// Circulatory and total normal-force response per unit alpha_3/4 amplitude (pitch about the
 /// quarter chord when `pitch`, else plunge) at reduced frequency `k`, Mach 0.01, from marching.
 fn frequency_response(p: &LbParameters, k: f64, pitch: bool) -> (Complex<f64>, Complex<f64>) {
+    let r = responses(p, k, pitch);
+    (r[0] / Complex::new(1.0, if pitch { k } else { 0.0 }), r[1])
+}
+
+/// Circulatory normal force, total normal force and total quarter-chord moment per unit
+/// amplitude of the quarter-chord angle `alpha = sin(omega t)` (pitch about the quarter chord
+/// when `pitch`, else plunge) at reduced frequency `k`, Mach 0.01, from marching.
+fn responses(p: &LbParameters, k: f64, pitch: bool) -> [Complex<f64>; 3] {
     let speed = 0.01 * SOUND;
     let b = 0.5 * CHORD;
     let omega = k * speed / b;
     let period = 2.0 * PI / omega;
-    let per_period = 4000;
+    // RK4 is stable below 2.78 / |lambda|: at least 2 steps per shortest time constant.
+    let shortest = flexrotor::aero::leishman_beddoes::time_constants(p, speed).into_iter().fold(f64::INFINITY, f64::min);
+    let per_period = 4000_u32.max((2.0 * period / shortest).ceil() as u32);
     let dt = period / f64::from(per_period);
     let input = move |t: f64| {
         let (s, c) = (omega * t).sin_cos();
@@ -97,7 +107,7 @@ fn frequency_response(p: &LbParameters, k: f64, pitch: bool) -> (Complex<f64>, C
         LbInput { speed, alpha: s, q: if pitch { 2.0 * k * c } else { 0.0 } }
     };
     let periods = 6 + (60.0 / (2.0 * PI / k)).ceil() as usize; // long enough for the slow lag to settle
-    let (mut circ, mut total) = (Vec::new(), Vec::new());
+    let (mut circ, mut total, mut moment) = (Vec::new(), Vec::new(), Vec::new());
     let steps = periods * per_period as usize;
     let mut n = 0;
     march(p, input, dt, steps, |t, out| {
@@ -105,12 +115,57 @@ fn frequency_response(p: &LbParameters, k: f64, pitch: bool) -> (Complex<f64>, C
         if n > steps - 2 * per_period as usize {
             circ.push((t, out.cn_circulatory));
             total.push((t, out.cn()));
+            moment.push((t, out.cm()));
         }
     });
     // Input phasor: alpha = Im(e^{i omega t}) -> amplitude of sin is -i; divide by it.
-    let alpha34 = Complex::new(1.0, if pitch { k } else { 0.0 });
     let unit = Complex::new(0.0, -1.0);
-    (harmonic(&circ, omega) / unit / alpha34, harmonic(&total, omega) / unit)
+    [harmonic(&circ, omega) / unit, harmonic(&total, omega) / unit, harmonic(&moment, omega) / unit]
+}
+
+/// Issue 5: the attached-flow model at the 4/rev reduced frequency of the baseline rotor's
+/// stations, `k = 4 Omega b / (Omega r R) = 0.16 / r` (c/R = 0.08, cases/baseline.toml), r = 0.3
+/// ... 1, in the incompressible limit (Mach 0.01), against Theodorsen (NACA Rep. 496, 1935;
+/// Bisplinghoff, Ashley & Halfman 1955, Eqs. 5-308, 5-309 with h down, axis at the quarter
+/// chord, a = -1/2): per unit quarter-chord angle, plunge `C_N = 2 pi C(k) + i pi k`,
+/// `C_M = -i pi k / 4`; pitch `C_N = 2 pi C(k) (1 + i k) + pi (i k - k^2 / 2)`,
+/// `C_M = -i pi k / 2 + 3 pi k^2 / 16`. Asserted: the circulatory lift with Jones' set (his fit
+/// of Wagner's function, NACA Rep. 681, 1940) is Theodorsen's `2 pi C(k) alpha_3/4` within 2%
+/// in magnitude and 1.5 deg in phase. Printed, not asserted (they do not agree, docs/aero.md
+/// section 7): the total lift and moment of the published model (Beddoes' set) against
+/// Theodorsen's.
+#[test]
+fn four_per_rev_lift_and_moment_against_theodorsen() {
+    let jones = params(IndicialCoefficients::jones());
+    let beddoes = params(IndicialCoefficients::beddoes());
+    let cn_alpha = 2.0 * PI / (1.0 - 0.01_f64 * 0.01).sqrt();
+    for r in [0.3, 0.4, 0.5, 0.6, 0.75, 0.9, 1.0] {
+        let k: f64 = 0.16 / r;
+        let ik = Complex::new(0.0, k);
+        let c = theodorsen(k);
+        for pitch in [false, true] {
+            let alpha34 = Complex::new(1.0, if pitch { k } else { 0.0 });
+            let circulatory = responses(&jones, k, pitch)[0] / (cn_alpha * c * alpha34);
+            let (th_lift, th_moment) = if pitch {
+                (2.0 * PI * c * (1.0 + ik) + PI * (ik - k * k / 2.0), -PI * ik / 2.0 + 3.0 * PI * k * k / 16.0)
+            } else {
+                (2.0 * PI * c + PI * ik, -PI * ik / 4.0)
+            };
+            let [_, lift, moment] = responses(&beddoes, k, pitch);
+            let [_, lift_j, moment_j] = responses(&jones, k, pitch);
+            let ratio = |a: Complex<f64>, b: Complex<f64>| format!("{:.3} {:+6.1} deg", (a / b).norm(), (a / b).arg().to_degrees());
+            eprintln!(
+                "r = {r:.2}, k = {k:.3}, {}: Jones circulatory / Theodorsen {}; total lift / Theodorsen: Beddoes {}, Jones {}; moment / Theodorsen: Beddoes {}, Jones {}",
+                if pitch { "pitch " } else { "plunge" },
+                ratio(circulatory, Complex::new(1.0, 0.0)),
+                ratio(lift, th_lift),
+                ratio(lift_j, th_lift),
+                ratio(moment, th_moment),
+                ratio(moment_j, th_moment),
+            );
+            assert!((circulatory.norm() - 1.0).abs() < 0.02 && circulatory.arg().to_degrees().abs() < 1.5, "r = {r}, k = {k}: {circulatory}");
+        }
+    }
 }
 
 #[test]

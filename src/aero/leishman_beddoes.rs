@@ -23,7 +23,8 @@
 //! `K_q = 1/((1-M) + 2 pi beta M^2 (A1 b1 + A2 b2))`, `K_aM = (A3 b4 + A4 b3)/(b3 b4 (1-M))`,
 //! `K_qM = 7/(15 (1-M) + 3 pi beta M^2 b5)` and the circulatory moment
 //! `C_M^c = (1/4 - x_ac) C_N^c - (C_Na(M)/16) q_E`. Continuous form: [`derivative`] and
-//! [`state_space`]; recursive (Duhamel, mid-point rule) form: [`LbDiscreteState::update`].
+//! [`state_space`]; recursive (Duhamel, first-order hold) form: [`LbDiscreteState::update`] and
+//! [`exponential_deficits`].
 
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::PI;
@@ -181,6 +182,12 @@ impl LbInput {
     fn lagged(&self) -> [f64; 3] {
         [self.alpha + 0.5 * self.q, self.alpha, self.q]
     }
+
+    /// The input of each of the eight terms (module table): the steady value of its lag state.
+    pub fn term_inputs(&self) -> [f64; STATES] {
+        let u = self.lagged();
+        std::array::from_fn(|i| u[TERM_INPUT[i]])
+    }
 }
 
 /// Outputs: normal-force and quarter-chord moment coefficients (nose up +).
@@ -308,6 +315,36 @@ fn outputs_from_deficits(p: &LbParameters, k: &Constants, input: &LbInput, d: &[
     }
 }
 
+/// The time constants `tau` of the eight terms at speed `speed` (s; module table).
+pub fn time_constants(p: &LbParameters, speed: f64) -> [f64; STATES] {
+    constants(p, speed).tau
+}
+
+/// Outputs at `input` from the deficits `d_i = u_i - y_i` of the eight lags.
+pub fn outputs_with_deficits(p: &LbParameters, input: &LbInput, deficits: &[f64; STATES]) -> LbOutput {
+    outputs_from_deficits(p, &constants(p, input.speed), input, deficits)
+}
+
+/// Exponential (first-order-hold) form of the continuous model: the deficits `u - y` at
+/// `elapsed` seconds after the lags were `lags` at input `start`, for an input that moves
+/// linearly from `start` to `now` meanwhile (the exact solution of `y' = (u - y)/tau` with
+/// the time constants at `now`'s speed):
+/// `d = (u_0 - y_0) exp(-h/tau) + (u - u_0) (1 - exp(-h/tau)) tau/h`. Stable for any `h/tau`,
+/// it is the marching rotor's integrator of the lags, whose noncirculatory time constants
+/// (about `0.1 c/a`) are far below any useful rotor step. `elapsed = 0` gives `u - y_0`.
+pub fn exponential_deficits(p: &LbParameters, start: &LbInput, lags: &[f64; STATES], now: &LbInput, elapsed: f64) -> [f64; STATES] {
+    let (u0, u) = (start.term_inputs(), now.term_inputs());
+    let tau = time_constants(p, now.speed);
+    std::array::from_fn(|i| held_deficit(u0[i] - lags[i], u[i] - u0[i], elapsed / tau[i]))
+}
+
+/// A deficit `z = h/tau` after it was `deficit`, its input having moved by `change` linearly:
+/// `deficit exp(-z) + change (1 - exp(-z))/z`.
+fn held_deficit(deficit: f64, change: f64, z: f64) -> f64 {
+    let hold = if z > 1e-12 { -(-z).exp_m1() / z } else { 1.0 };
+    deficit * (-z).exp() + change * hold
+}
+
 /// Time derivative of the continuous state, `y' = (u - y) / tau` (1/s).
 pub fn derivative(p: &LbParameters, input: &LbInput, state: &LbContinuousState) -> LbContinuousState {
     let k = constants(p, input.speed);
@@ -377,15 +414,18 @@ impl LbDiscreteState {
     }
 
     /// Advances one step of `dt` seconds to `input`:
-    /// `d_n = d_(n-1) exp(-dt/tau) + (u_n - u_(n-1)) exp(-dt/(2 tau))` (Leishman 2006, Ch. 8,
-    /// mid-point Duhamel recursion), and returns the outputs at the new step.
+    /// `d_n = d_(n-1) exp(-dt/tau) + (u_n - u_(n-1)) (1 - exp(-dt/tau)) tau/dt`, the exact
+    /// Duhamel integral for an input linear over the step (first-order hold, as
+    /// [`exponential_deficits`]), and returns the outputs at the new step. Leishman's mid-point
+    /// recursion (2006, Ch. 8), `... + (u_n - u_(n-1)) exp(-dt/(2 tau))`, agrees with it to
+    /// first order in `dt/tau` only: at the rotor's steps (`dt/tau` up to 9 for the fastest
+    /// noncirculatory moment term) it gave a ramp's deficit up to 2 times too small.
     pub fn update(&mut self, p: &LbParameters, input: &LbInput, dt: f64) -> LbOutput {
         let k = constants(p, input.speed);
         let u = input.lagged();
         for (i, d) in self.deficits.iter_mut().enumerate() {
-            let decay = (-0.5 * dt / k.tau[i]).exp();
             let du = u[TERM_INPUT[i]] - self.previous[TERM_INPUT[i]];
-            *d = *d * decay * decay + du * decay;
+            *d = held_deficit(*d, du, dt / k.tau[i]);
         }
         self.previous = u;
         outputs_from_deficits(p, &k, input, &self.deficits)

@@ -22,8 +22,8 @@ use std::f64::consts::TAU;
 use super::blade::{ModalBlade, Operating};
 use super::fet::PeriodicResponse;
 use crate::aero::airfoil::attached_weight;
-use crate::aero::leishman_beddoes::{self as lb, LbDiscreteState, LbInput, LbParameters};
-use crate::aero::SectionLoads;
+use crate::aero::leishman_beddoes::{self as lb, LbDiscreteState, LbInput, LbOutput, LbParameters};
+use crate::aero::{SectionInput, SectionLoads, SectionParameters};
 
 /// Steps of the march over one revolution (2.5 deg).
 pub const SAMPLES: usize = 144;
@@ -80,9 +80,59 @@ impl AirloadCorrection {
 /// `blade` in flight condition `op` (any correction the blade already carries is taken out of
 /// its loads first, so the result replaces it).
 pub fn leishman_beddoes_correction(blade: &ModalBlade, op: &Operating, response: &PeriodicResponse, params: &LbParameters) -> AirloadCorrection {
+    let sampled = sample_quasi_steady(blade, op, response);
+    let mut values = vec![[0.0; 3]; blade.stations.len() * SAMPLES];
+    march_periodic(blade, params, &sampled, |station, k, unsteady| {
+        if let Some((lb_input, _, out)) = unsteady {
+            let (qs, input) = &sampled[k][station];
+            values[station * SAMPLES + k] = correction_of(&blade.aero, input, qs, lb_input, out);
+        }
+    });
+    let reference = sampled.iter().flatten().map(|(l, _)| l.force.z.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    AirloadCorrection { samples: SAMPLES, values, reference, chord: blade.aero.chord }
+}
+
+/// The continuous lag states `y = u - d` (module table of [`crate::aero::leishman_beddoes`]) of
+/// every station on the periodic `response`, at each of the azimuths `psi` (rad; the nearest of
+/// the [`SAMPLES`] azimuths): `result[azimuth][station]`, `None` where the model does not apply
+/// (reverse flow, root cutout). The marching rotor starts from these.
+pub fn periodic_lags(blade: &ModalBlade, op: &Operating, response: &PeriodicResponse, params: &LbParameters, psi: &[f64]) -> Vec<Vec<Option<[f64; lb::STATES]>>> {
+    let sampled = sample_quasi_steady(blade, op, response);
+    let sample_of = |p: f64| ((p.rem_euclid(TAU) / TAU * SAMPLES as f64).round() as usize) % SAMPLES;
+    let mut lags = vec![vec![None; blade.stations.len()]; psi.len()];
+    march_periodic(blade, params, &sampled, |station, k, unsteady| {
+        for (a, p) in psi.iter().enumerate() {
+            if sample_of(*p) == k {
+                lags[a][station] = unsteady.map(|(input, state, _)| {
+                    let u = input.term_inputs();
+                    std::array::from_fn(|i| u[i] - state.deficits[i])
+                });
+            }
+        }
+    });
+    lags
+}
+
+/// The Leishman-Beddoes minus quasi-steady loads `[dF_y, dF_z, dM]` of a section with
+/// kinematics `input`, quasi-steady loads `qs`, model input `lb_input` and outputs `out`,
+/// faded with the airfoil's attached-flow weight toward broadside flow.
+pub(crate) fn correction_of(aero: &SectionParameters, input: &SectionInput, qs: &SectionLoads, lb_input: &LbInput, out: &LbOutput) -> [f64; 3] {
+    let unsteady = lb::section_loads(aero, input, lb_input, out);
+    let w = attached_weight(lb_input.alpha);
+    [w * (unsteady.force.y - qs.force.y), w * (unsteady.force.z - qs.force.z), w * (unsteady.moment - qs.moment)]
+}
+
+/// The model input of a section where the model applies: forward flow, outboard of the root
+/// cutout.
+pub(crate) fn model_input(aero: &SectionParameters, input: &SectionInput) -> Option<LbInput> {
+    (input.r >= aero.options.root_cutout).then(|| LbInput::from_section(aero, input)).flatten()
+}
+
+/// Quasi-steady section loads (without the blade's correction) and kinematics of every station
+/// at the [`SAMPLES`] azimuths of the periodic `response`: `result[sample][station]`.
+fn sample_quasi_steady(blade: &ModalBlade, op: &Operating, response: &PeriodicResponse) -> Vec<Vec<(SectionLoads, SectionInput)>> {
     let omega = blade.beam.omega;
-    // Section loads and kinematics of every station at every sample, quasi-steady.
-    let sampled: Vec<Vec<(SectionLoads, crate::aero::SectionInput)>> = (0..SAMPLES)
+    (0..SAMPLES)
         .map(|k| {
             let psi = TAU * k as f64 / SAMPLES as f64;
             let (eta, eta_psi) = response.at(psi);
@@ -104,34 +154,35 @@ pub fn leishman_beddoes_correction(blade: &ModalBlade, op: &Operating, response:
                 })
                 .collect()
         })
-        .collect();
-    let stations = blade.stations.len();
-    let dt = TAU / (SAMPLES as f64 * omega);
-    let mut values = vec![[0.0; 3]; stations * SAMPLES];
-    for station in 0..stations {
+        .collect()
+}
+
+/// Marches the recursive states of every station through [`REVOLUTIONS`] revolutions of the
+/// `sampled` kinematics from the steady state of the first input (restarting from steady on
+/// leaving reverse flow) and calls `visit(station, sample, state)` over the last revolution,
+/// with the model input, state and outputs where the model applies.
+fn march_periodic(blade: &ModalBlade, params: &LbParameters, sampled: &[Vec<(SectionLoads, SectionInput)>], mut visit: impl FnMut(usize, usize, Option<(&LbInput, &LbDiscreteState, &LbOutput)>)) {
+    let dt = TAU / (SAMPLES as f64 * blade.beam.omega);
+    for station in 0..blade.stations.len() {
         let mut state: Option<LbDiscreteState> = None;
         for step in 0..REVOLUTIONS * SAMPLES {
             let k = step % SAMPLES;
-            let (qs, input) = &sampled[k][station];
-            let lb_input = (input.r >= blade.aero.options.root_cutout).then(|| LbInput::from_section(&blade.aero, input)).flatten();
-            let delta = match lb_input {
+            let last = step >= (REVOLUTIONS - 1) * SAMPLES;
+            match model_input(&blade.aero, &sampled[k][station].1) {
                 Some(lb_input) => {
                     let s = state.get_or_insert_with(|| LbDiscreteState::steady(&lb_input));
                     let out = s.update(params, &lb_input, dt);
-                    let unsteady = lb::section_loads(&blade.aero, input, &lb_input, &out);
-                    let w = attached_weight(lb_input.alpha);
-                    [w * (unsteady.force.y - qs.force.y), w * (unsteady.force.z - qs.force.z), w * (unsteady.moment - qs.moment)]
+                    if last {
+                        visit(station, k, Some((&lb_input, s, &out)));
+                    }
                 }
                 None => {
                     state = None;
-                    [0.0; 3]
+                    if last {
+                        visit(station, k, None);
+                    }
                 }
-            };
-            if step >= (REVOLUTIONS - 1) * SAMPLES {
-                values[station * SAMPLES + k] = delta;
             }
         }
     }
-    let reference = sampled.iter().flatten().map(|(l, _)| l.force.z.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    AirloadCorrection { samples: SAMPLES, values, reference, chord: blade.aero.chord }
 }

@@ -20,7 +20,8 @@ pub enum AeroModel {
     /// Quasi-steady strip theory, as the periodic response.
     #[default]
     QuasiSteady,
-    /// Leishman-Beddoes attached-flow indicial states (not yet in the marching model).
+    /// Leishman-Beddoes attached-flow indicial states, eight per blade and aerodynamic station
+    /// (docs/sim.md, "Leishman-Beddoes states").
     LeishmanBeddoes,
 }
 

@@ -16,6 +16,8 @@ use crate::response::blade::{InflowField, ModalBlade, Operating, PitchControls};
 use crate::beam::element::KINETIC_FIELDS;
 use crate::response::fet::SecondOrderSystem;
 use crate::trim::coupled::{TrimProblem, TrimSolution};
+use crate::aero::leishman_beddoes::{self as lb, LbInput, LbParameters};
+use crate::response::unsteady;
 
 /// Mean induced inflow ratio a start from rest begins with: the Pitt-Peters mass flow needs
 /// flow through the disk, which the still air of a hovering rotor at rest does not give.
@@ -34,6 +36,8 @@ struct Model {
     mass_moments: (f64, f64),
     /// Loads normalization `rho pi R^2 (Omega R)^2` (N).
     force_scale: f64,
+    /// The section's Leishman-Beddoes parameters when the aerodynamics carry its states.
+    lb: Option<LbParameters>,
 }
 
 impl Model {
@@ -70,6 +74,23 @@ struct Scratch {
     rates: Vec<f64>,
     /// Every blade's modal accelerations (1/s^2), as in the state.
     accelerations: Vec<f64>,
+    /// Leishman-Beddoes: every station's model input at the start of the step (written by the
+    /// step's first stage), `[blade * stations + station]`.
+    lb_start: Vec<Option<LbInput>>,
+    /// Leishman-Beddoes: the time rates of the lag states (1/s; zero within a step).
+    lb_rates: Vec<f64>,
+}
+
+/// How the Leishman-Beddoes deficits `u - y` are formed at an evaluation (docs/sim.md,
+/// "Leishman-Beddoes states").
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum LbMode {
+    /// From the lag states of the state vector, `d = u - y` (outputs, Model Exchange).
+    Continuous,
+    /// At a stage `elapsed` seconds into a step: the exponential form from the step's start
+    /// (the lag states of the state vector are those of the start); `elapsed = 0` records the
+    /// start inputs.
+    Stage { elapsed: f64 },
 }
 
 impl Scratch {
@@ -93,9 +114,6 @@ impl Rotor {
     /// (the same reference pitch and modes as [`TrimProblem::new`] at this density), so that a
     /// trim of the same case, density and mode count can start it.
     pub fn new(case: &Case, options: &SimOptions) -> Result<Self, SimError> {
-        if options.aero == AeroModel::LeishmanBeddoes {
-            return Err(SimError::Unsupported("Leishman-Beddoes aerodynamics in the marching model (use quasi-steady)".into()));
-        }
         if !(options.azimuth_step > 0.0 && options.azimuth_step <= 0.2) {
             return Err(SimError::Setup(format!("azimuth_step = {} rad: must lie in (0, 0.2]", options.azimuth_step)));
         }
@@ -116,7 +134,8 @@ impl Rotor {
         let (gyroscopic_flap, mass_moments) = flap_inertia(&blade);
         let radius = blade.beam.radius;
         let force_scale = options.density * PI * radius * radius * (blade.beam.omega * radius).powi(2);
-        let model = Model { blade, blades: trim.blades, mass_inverse, gyroscopic_flap, mass_moments, force_scale };
+        let lb = (options.aero == AeroModel::LeishmanBeddoes).then_some(trim.unsteady);
+        let model = Model { blade, blades: trim.blades, mass_inverse, gyroscopic_flap, mass_moments, force_scale, lb };
         let mut rotor = Self { model: Arc::new(model), options: options.clone(), inputs: RotorInputs::default(), time: 0.0, x: Vec::new(), rk4: Rk4::default(), scratch: Scratch::default() };
         rotor.start_from_rest();
         Ok(rotor)
@@ -151,10 +170,10 @@ impl Rotor {
 
     /// Time zero, blade 1 at azimuth zero, every blade at the reference static equilibrium
     /// at rest in the rotating frame, the inflow states zero but for a small mean inflow
-    /// (1e-3) that gives the Pitt-Peters mass flow a direction.
+    /// (1e-3) that gives the Pitt-Peters mass flow a direction; Leishman-Beddoes lags zero.
     pub fn start_from_rest(&mut self) {
         self.time = 0.0;
-        self.x = vec![0.0; self.inflow_offset() + 4];
+        self.x = vec![0.0; self.lb_offset() + self.lb_len()];
         let i = self.inflow_offset();
         self.x[i] = REST_INFLOW;
     }
@@ -162,7 +181,9 @@ impl Rotor {
     /// Time zero, blade 1 at azimuth zero and every blade on the trim's periodic response at
     /// its own azimuth; the inputs become the trim's controls, shaft tilts and airspeed (hub
     /// rates zero); the mean inflow is the trim's, the Pitt-Peters harmonics Drees' gradients
-    /// of it. The trim must be of the same case, density and mode count.
+    /// of it; the Leishman-Beddoes lags (if carried) those of the trimmed response
+    /// ([`unsteady::periodic_lags`]: the trim's own states with Leishman-Beddoes delta airloads).
+    /// The trim must be of the same case, density and mode count.
     pub fn start_from_trim(&mut self, trim: &TrimSolution) -> Result<(), SimError> {
         let n = self.model.blade.mode_count();
         let got = trim.response.at(0.0).0.len();
@@ -190,6 +211,14 @@ impl Rotor {
         };
         let i = self.inflow_offset();
         self.x[i..i + 4].copy_from_slice(&[lambda0, lambda0 * ky, lambda0 * kx, 0.0]);
+        if let Some(p) = &self.model.lb {
+            let azimuths: Vec<f64> = (0..self.model.blades).map(|m| self.azimuth_of(0.0, m)).collect();
+            let lags = unsteady::periodic_lags(&trim.blade, &trim.operating, &trim.response, p, &azimuths);
+            let o = self.lb_offset();
+            for (j, y) in lags.iter().flatten().enumerate() {
+                self.x[o + lb::STATES * j..o + lb::STATES * (j + 1)].copy_from_slice(&y.unwrap_or([0.0; lb::STATES]));
+            }
+        }
         Ok(())
     }
 
@@ -211,9 +240,10 @@ impl Rotor {
         let (mut rk4, mut x, mut scratch) = (std::mem::take(&mut self.rk4), std::mem::take(&mut self.x), std::mem::take(&mut self.scratch));
         let mut t = self.time;
         let result = steps.into_iter().try_for_each(|step| {
-            let r = rk4.step(t, step, &mut x, |t, x, dx| self.evaluate_derivatives(t, x, dx, &mut scratch));
+            let start = t;
+            rk4.step(t, step, &mut x, |t, x, dx| self.evaluate_derivatives(t, x, dx, &mut scratch, LbMode::Stage { elapsed: t - start }))?;
             t += step;
-            r
+            self.update_lags(t, step, &mut x, &scratch.lb_start)
         });
         (self.rk4, self.x, self.scratch) = (rk4, x, scratch);
         result?;
@@ -224,7 +254,7 @@ impl Rotor {
     /// The outputs at the current time, state and inputs.
     pub fn outputs(&self) -> RotorOutputs {
         let model = &self.model;
-        let hub = match self.evaluate(&self.x, &mut Scratch::default(), true) {
+        let hub = match self.evaluate(&self.x, &mut Scratch::default(), true, LbMode::Continuous) {
             Ok(Evaluation { hub: Some(hub), .. }) => hub,
             _ => HubLoads { force: Vector3::repeat(f64::NAN), moment: Vector3::repeat(f64::NAN) },
         };
@@ -245,7 +275,8 @@ impl Rotor {
         }
     }
 
-    /// Length of the state vector: `2 N_modes` per blade, 3 inflow states, the azimuth.
+    /// Length of the state vector: `2 N_modes` per blade, 3 inflow states, the azimuth, and
+    /// with Leishman-Beddoes aerodynamics 8 lag states per blade and aerodynamic station.
     pub fn state_len(&self) -> usize {
         self.x.len()
     }
@@ -257,7 +288,10 @@ impl Rotor {
 
     /// Names of the states: `blade<m>.eta<k>` (modal displacement, unit-mass modes) and
     /// `blade<m>.eta<k>_dot` (its time rate, 1/s), then `lambda0`, `lambda1s`, `lambda1c`
-    /// (induced inflow ratios) and `azimuth` (blade 1, rad, not wrapped).
+    /// (induced inflow ratios) and `azimuth` (blade 1, rad, not wrapped), then with
+    /// Leishman-Beddoes aerodynamics `blade<m>.lb<s>.y<i>`: lag state i (from 0, the table of
+    /// docs/aero.md section 4; rad or dimensionless) of aerodynamic station s (from 1, root to
+    /// tip).
     pub fn state_names(&self) -> Vec<String> {
         let n = self.model.blade.mode_count();
         let mut names = Vec::with_capacity(self.x.len());
@@ -266,6 +300,13 @@ impl Rotor {
             names.extend((1..=n).map(|k| format!("blade{m}.eta{k}_dot")));
         }
         names.extend(["lambda0", "lambda1s", "lambda1c", "azimuth"].map(String::from));
+        if self.model.lb.is_some() {
+            for m in 1..=self.model.blades {
+                for s in 1..=self.model.blade.stations.len() {
+                    names.extend((0..lb::STATES).map(|i| format!("blade{m}.lb{s}.y{i}")));
+                }
+            }
+        }
         names
     }
 
@@ -288,7 +329,7 @@ impl Rotor {
     /// Writes `dx/dt` at the current time, state and inputs into `out` (length
     /// [`Self::state_len`]); all NaN where the model is outside its domain.
     pub fn derivatives(&self, out: &mut [f64]) {
-        if self.evaluate_derivatives(self.time, &self.x, out, &mut Scratch::default()).is_err() {
+        if self.evaluate_derivatives(self.time, &self.x, out, &mut Scratch::default(), LbMode::Continuous).is_err() {
             out.fill(f64::NAN);
         }
     }
@@ -312,6 +353,16 @@ impl Rotor {
     /// Index of `lambda0` in the state.
     fn inflow_offset(&self) -> usize {
         2 * self.model.blade.mode_count() * self.model.blades
+    }
+
+    /// Index of the first Leishman-Beddoes lag state (after the azimuth).
+    fn lb_offset(&self) -> usize {
+        self.inflow_offset() + 4
+    }
+
+    /// Number of Leishman-Beddoes lag states (zero without them).
+    fn lb_len(&self) -> usize {
+        self.model.lb.as_ref().map_or(0, |_| lb::STATES * self.model.blades * self.model.blade.stations.len())
     }
 
     /// Azimuth of blade `m` when blade 1 is at `psi`.
@@ -361,8 +412,8 @@ impl Rotor {
     }
 
     /// The state derivative, or why the model cannot give it.
-    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64], scratch: &mut Scratch) -> Result<(), SimError> {
-        let e = self.evaluate(x, scratch, false).map_err(|reason| SimError::Evaluation { time, reason })?;
+    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64], scratch: &mut Scratch, lb_mode: LbMode) -> Result<(), SimError> {
+        let e = self.evaluate(x, scratch, false, lb_mode).map_err(|reason| SimError::Evaluation { time, reason })?;
         let n = self.model.blade.mode_count();
         for (m, accel) in scratch.accelerations.chunks_exact(n).enumerate() {
             let o = 2 * n * m;
@@ -372,7 +423,52 @@ impl Rotor {
         let i = self.inflow_offset();
         out[i..i + 3].copy_from_slice(&e.inflow_rate);
         out[i + 3] = self.model.omega();
+        out[self.lb_offset()..].copy_from_slice(&scratch.lb_rates);
         Ok(())
+    }
+
+    /// The lag states at the end of a step of `h` seconds that reached `x` at time `time`
+    /// (its lags still those of the start, inputs `start`): the exponential form
+    /// ([`lb::exponential_deficits`]) where the model applied at both ends; restarted from
+    /// steady where the section has just left reverse flow (as the periodic response,
+    /// [`unsteady`]); held where it does not apply.
+    fn update_lags(&self, time: f64, h: f64, x: &mut [f64], start: &[Option<LbInput>]) -> Result<(), SimError> {
+        let Some(p) = &self.model.lb else { return Ok(()) };
+        let now = self.lb_inputs(x).map_err(|reason| SimError::Evaluation { time, reason })?;
+        let o = self.lb_offset();
+        for (j, (start, now)) in start.iter().zip(&now).enumerate() {
+            let lags = &mut x[o + lb::STATES * j..o + lb::STATES * (j + 1)];
+            let Some(now) = now else { continue };
+            let u = now.term_inputs();
+            let deficits = match start {
+                Some(start) => lb::exponential_deficits(p, start, &lags.try_into().expect("8 lag states"), now, h),
+                None => [0.0; lb::STATES],
+            };
+            for i in 0..lb::STATES {
+                lags[i] = u[i] - deficits[i];
+            }
+        }
+        Ok(())
+    }
+
+    /// The Leishman-Beddoes input of every blade's stations at state `x`,
+    /// `[blade * stations + station]` (`None` where the model does not apply).
+    fn lb_inputs(&self, x: &[f64]) -> Result<Vec<Option<LbInput>>, String> {
+        let blade = &self.model.blade;
+        let n = blade.mode_count();
+        let op = self.operating(&self.inflow_state(x))?;
+        let psi = x[self.inflow_offset() + 3];
+        let mut inputs = Vec::with_capacity(self.model.blades * blade.stations.len());
+        for m in 0..self.model.blades {
+            let o = 2 * n * m;
+            for st in &blade.stations {
+                let x_q = st.modal_values(st.reference(), &x[o..o + n]);
+                let x_t = st.modal_values(&[0.0; KINETIC_FIELDS], &x[o + n..o + 2 * n]);
+                let (_, input) = blade.loads_from_fields(st, &op, self.azimuth_of(psi, m), &x_q, &x_t);
+                inputs.push(unsteady::model_input(&blade.aero, &input));
+            }
+        }
+        Ok(inputs)
     }
 
     /// Modal accelerations of every blade (into `scratch.accelerations`), the inflow rates and,
@@ -380,7 +476,7 @@ impl Rotor {
     /// each blade's modal aerodynamic forces and the aerodynamic root loads that drive the
     /// inflow; the total root loads take a second, aerodynamics-free pass for the inertia of
     /// the accelerations, only when asked for.
-    fn evaluate(&self, x: &[f64], scratch: &mut Scratch, with_hub: bool) -> Result<Evaluation, String> {
+    fn evaluate(&self, x: &[f64], scratch: &mut Scratch, with_hub: bool, lb_mode: LbMode) -> Result<Evaluation, String> {
         let model = &self.model;
         let blade = &model.blade;
         let n = blade.mode_count();
@@ -389,7 +485,11 @@ impl Rotor {
         let op = self.operating(&inflow)?;
         let psi = x[self.inflow_offset() + 3];
         let (mut hub, mut aerodynamic) = (HubLoads::default(), HubLoads::default());
-        let Scratch { forces, rates, accelerations } = scratch.sized(n, model.blades);
+        let lb_len = self.lb_len();
+        let Scratch { forces, rates, accelerations, lb_start, lb_rates } = scratch.sized(n, model.blades);
+        lb_start.resize(lb_len / lb::STATES, None);
+        lb_rates.clear();
+        lb_rates.resize(lb_len, 0.0);
         for (m, accel) in accelerations.chunks_exact_mut(n).enumerate() {
             let psi_m = self.azimuth_of(psi, m);
             let o = 2 * n * m;
@@ -400,10 +500,41 @@ impl Rotor {
             let (pitch, _, pitch_psipsi) = op.controls.at(psi_m);
             blade.structural_forces_into(pitch, eta, rates, forces, None);
             let (mut root, mut root_aerodynamic) = (BladeRootLoads::default(), BladeRootLoads::default());
-            for st in &blade.stations {
+            for (s, st) in blade.stations.iter().enumerate() {
                 let x_q = st.modal_values(st.reference(), eta);
                 let x_t = st.modal_values(&[0.0; KINETIC_FIELDS], eta_t);
-                let (loads, _) = blade.loads_from_fields(st, &op, psi_m, &x_q, &x_t);
+                let (mut loads, input) = blade.loads_from_fields(st, &op, psi_m, &x_q, &x_t);
+                if let Some(p) = &model.lb {
+                    let j = m * blade.stations.len() + s;
+                    let o = self.lb_offset() + lb::STATES * j;
+                    let lags: &[f64; lb::STATES] = x[o..o + lb::STATES].try_into().expect("8 lag states");
+                    let now = unsteady::model_input(&blade.aero, &input);
+                    let deficits = match (lb_mode, now) {
+                        (LbMode::Continuous, Some(now)) => {
+                            let (u, tau) = (now.term_inputs(), lb::time_constants(p, now.speed));
+                            for i in 0..lb::STATES {
+                                lb_rates[o - self.lb_offset() + i] = (u[i] - lags[i]) / tau[i];
+                            }
+                            Some(std::array::from_fn(|i| u[i] - lags[i]))
+                        }
+                        (LbMode::Continuous, None) => None,
+                        (LbMode::Stage { elapsed }, now) => {
+                            if elapsed == 0.0 {
+                                lb_start[j] = now;
+                            }
+                            // A section that left reverse flow within the step restarts from steady.
+                            now.map(|now| lb_start[j].map_or([0.0; lb::STATES], |start| lb::exponential_deficits(p, &start, lags, &now, elapsed)))
+                        }
+                    };
+                    if let (Some(now), Some(d)) = (now, deficits) {
+                        let [fy, fz, dm] = unsteady::correction_of(&blade.aero, &input, &loads, &now, &lb::outputs_with_deficits(p, &now, &d));
+                        loads.force.y += fy;
+                        loads.force.z += fz;
+                        loads.moment += dm;
+                        // The correction leans inboard with the section, as the loads it corrects.
+                        loads.force.x -= x_q[2] * fy + x_q[4] * fz;
+                    }
+                }
                 st.add_modal_load(&[loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment], -st.weight, forces);
                 let (rest, aero_part) = blade.station_root_loads(st, (pitch, pitch_psipsi), &loads, &x_q, &x_t);
                 root = add_root(root, rest);
