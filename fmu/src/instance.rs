@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use flexrotor::sim::{InflowModel, Rotor, RotorInputs, RotorOutputs};
+use flexrotor::sim::{AeroModel, InflowModel, Rotor, RotorInputs, RotorOutputs};
 use flexrotor::stability::rotor::{self as rotor_stability, EigenvalueEntry, RotorOptions};
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::solver::NewtonOptions;
@@ -252,6 +252,11 @@ impl Instance {
         let case = self.parameters.case(self.resources.as_deref())?;
         let options = self.parameters.sim_options();
         if self.interface == Interface::ModelExchange {
+            if options.aero == AeroModel::LeishmanBeddoes {
+                return Err(Problem::error(
+                    "`aero` = 2 (leishman-beddoes): Model Exchange has no slots for the Leishman-Beddoes lag states (use Co-Simulation)",
+                ));
+            }
             let blades = case.rotor.as_ref().map_or(0, |r| r.blades);
             if blades > MAX_BLADES {
                 return Err(Problem::error(format!(
@@ -404,9 +409,7 @@ impl Instance {
 
     /// Number of blades and of modes of the built rotor (for the ME slot layout).
     fn layout(&self) -> Result<(usize, usize), Problem> {
-        let n = self.parameters.n_modes as usize;
-        let rotor = self.rotor()?;
-        Ok(((rotor.state_len() - 4) / (2 * n), n))
+        Ok((self.rotor()?.blades(), self.parameters.n_modes as usize))
     }
 
     /// The rotor state index of each Model Exchange slot (`None`: an unused slot).

@@ -368,6 +368,11 @@ impl Rotor {
         &self.x[2 * n * blade..2 * n * blade + n]
     }
 
+    /// Number of blades.
+    pub fn blades(&self) -> usize {
+        self.model.blades
+    }
+
     /// Rotor speed Omega (rad/s).
     pub fn omega(&self) -> f64 {
         self.model.omega()
