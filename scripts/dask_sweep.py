@@ -3,15 +3,16 @@
 
 Each pending point is one task: a worker runs `flexrotor sweep SWEEP --point K --out -` and
 returns its JSON row. The rows are streamed, as they finish, into
-`flexrotor sweep SWEEP --out RESULTS --ingest`, so the results file has the format, the
-resume behaviour and the row checks of a local `flexrotor sweep`. A point whose worker process
+`flexrotor sweep SWEEP --out RESULTS --ingest`, so the results file (CSV, JSON lines or
+Parquet, from its extension) has the format, the resume behaviour and the row checks of a
+local `flexrotor sweep`. A point whose worker process
 fails is recorded as a failed row with the reason.
 
     # an existing cluster (the binary and the sweep reachable at these paths on every worker)
     python scripts/dask_sweep.py cases/sweeps/ply_angle_mu.toml --out results.csv \\
         --scheduler tcp://scheduler-host:8786
     # a local cluster on loopback
-    python scripts/dask_sweep.py cases/sweeps/ply_angle_mu.toml --out results.csv --local-workers 2
+    python scripts/dask_sweep.py cases/sweeps/ply_angle_mu.toml --out results.parquet --local-workers 2
 """
 
 import argparse
@@ -45,7 +46,7 @@ def pending_points(binary, sweep, out):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("sweep", help="the sweep file")
-    parser.add_argument("--out", required=True, help="results file, .csv or .jsonl (points already in it are skipped)")
+    parser.add_argument("--out", required=True, help="results file, .csv, .jsonl or .parquet (points already in it are skipped)")
     parser.add_argument("--binary", default="flexrotor", help="the flexrotor binary here (default: on PATH)")
     parser.add_argument("--worker-binary", help="the binary's path on the workers (default: --binary)")
     parser.add_argument("--worker-sweep", help="the sweep file's path on the workers (default: the given path, absolute)")

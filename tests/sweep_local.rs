@@ -4,7 +4,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use flexrotor::sweep::{Cell, Row, Table};
+use flexrotor::sweep::parquet::{self, ColumnType};
+use flexrotor::sweep::{Cell, ResultsFile, Row, Sweep, Table};
 
 /// The four-point test sweep: two of its points (mu = 0.6) are beyond the trim's range.
 fn smoke() -> String {
@@ -71,24 +72,27 @@ fn every_point_is_one_row_and_failed_points_keep_their_error() {
     let _ = std::fs::remove_dir_all(dir);
 }
 
-#[test]
-fn an_interrupted_sweep_resumes_without_redoing_its_points() {
-    let dir = scratch("resume");
-    let out = dir.join("results.jsonl");
+/// Runs the smoke sweep into `results.EXTENSION`, cuts the file to its first two rows (one of
+/// them marked) as if the run had stopped after them, reruns it and checks that only the two
+/// missing points ran, the kept rows untouched. Returns the full run's rows.
+fn resume_after_two_rows(extension: &str) -> Vec<Row> {
+    let dir = scratch(&format!("resume-{extension}"));
+    let out = dir.join(format!("results.{extension}"));
     sweep_into(&out);
     let full = Table::read(&out, None).unwrap();
-    // Keep two rows, one of them marked, as if the run had stopped after them.
-    let text = std::fs::read_to_string(&out).unwrap();
-    let mut kept: Vec<String> = text.lines().take(2).map(str::to_string).collect();
-    let mut marked = Row::from_json(&kept[0], &full.columns).unwrap();
-    *marked.0.last_mut().unwrap() = Cell::Text("MARK".into());
-    kept[0] = marked.to_json(&full.columns);
-    let marked = marked.point().unwrap();
-    std::fs::write(&out, kept.join("\n") + "\n").unwrap();
+    let sweep = Sweep::load(Path::new(&smoke())).unwrap();
+    let mut kept = full.rows[..2].to_vec();
+    *kept[0].0.last_mut().unwrap() = Cell::Text("MARK".into());
+    let marked = kept[0].point().unwrap();
+    std::fs::remove_file(&out).unwrap();
+    let mut cut = ResultsFile::open(&out, &sweep).unwrap();
+    kept.iter().for_each(|row| cut.append(row).unwrap());
+    drop(cut);
 
     let stderr = sweep_into(&out);
     assert!(stderr.contains("2 already in") && stderr.contains("2 to run"), "{stderr}");
     let resumed = Table::read(&out, None).unwrap();
+    assert_eq!(resumed.columns, full.columns);
     let (before, after) = (by_point(&full), by_point(&resumed));
     assert_eq!(after.len(), 4, "every point once");
     for (b, a) in before.iter().zip(&after) {
@@ -102,10 +106,19 @@ fn an_interrupted_sweep_resumes_without_redoing_its_points() {
     let stderr = sweep_into(&out);
     assert!(stderr.contains("4 already in") && stderr.contains("0 to run"), "{stderr}");
     let _ = std::fs::remove_dir_all(dir);
+    before
 }
 
 #[test]
-fn another_sweeps_file_and_parquet_are_refused() {
+fn an_interrupted_sweep_resumes_without_redoing_its_points() {
+    let jsonl = resume_after_two_rows("jsonl");
+    let parquet = resume_after_two_rows("parquet");
+    // Two formats, two runs: a row reads back from Parquet exactly as from JSON lines.
+    assert_eq!(jsonl, parquet);
+}
+
+#[test]
+fn another_sweeps_file_and_an_unknown_format_are_refused() {
     let dir = scratch("refuse");
     let out = dir.join("other.csv");
     std::fs::write(&out, "point,mu,status\n0,0.1,converged\n").unwrap();
@@ -113,9 +126,24 @@ fn another_sweeps_file_and_parquet_are_refused() {
     let stderr = String::from_utf8_lossy(&done.stderr);
     assert_eq!(done.status.code(), Some(2));
     assert!(stderr.contains("other.csv") && stderr.contains("columns"), "{stderr}");
-    let done = flexrotor(&["sweep", &smoke(), "--out", dir.join("r.parquet").to_str().unwrap()]);
+    let done = flexrotor(&["sweep", &smoke(), "--out", dir.join("r.xlsx").to_str().unwrap()]);
     let stderr = String::from_utf8_lossy(&done.stderr);
-    assert!(!done.status.success() && stderr.contains("r.parquet") && stderr.contains(".csv or .jsonl"), "{stderr}");
+    assert!(!done.status.success() && stderr.contains("r.xlsx") && stderr.contains(".csv, .jsonl or .parquet"), "{stderr}");
+    // A Parquet file of another sweep is refused as a CSV one is, and left as it was.
+    let other = dir.join("other.parquet");
+    let columns: Vec<String> = ["point", "mu", "status"].map(String::from).to_vec();
+    let row = Row(vec![Cell::Integer(0), Cell::Number(0.1), Cell::Text("converged".into())]);
+    parquet::write(&other, &columns, &[ColumnType::Integer, ColumnType::Number, ColumnType::Text], std::slice::from_ref(&row)).unwrap();
+    let before = std::fs::read(&other).unwrap();
+    let done = flexrotor(&["sweep", &smoke(), "--out", other.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(!done.status.success() && stderr.contains("other.parquet") && stderr.contains("columns (point, mu, status)"), "{stderr}");
+    assert_eq!(std::fs::read(&other).unwrap(), before);
+    // Not Parquet at all: refused with the file's name.
+    std::fs::write(&other, "point,mu\n").unwrap();
+    let done = flexrotor(&["sweep", &smoke(), "--out", other.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(!done.status.success() && stderr.contains("other.parquet") && stderr.contains("not a Parquet file"), "{stderr}");
     let _ = std::fs::remove_dir_all(dir);
 }
 
@@ -157,7 +185,7 @@ fn ingested_rows_are_checked_and_a_lost_worker_is_a_failed_row() {
     assert_eq!((cell(&table, row, "ply_deg"), cell(&table, row, "flight.mu")), (&Cell::Integer(-15), &Cell::Number(0.6)), "the inputs come from the sweep");
     assert_eq!(cell(&table, row, "status"), &Cell::Text("failed".into()));
     // A row whose inputs are not the sweep's at its point is refused, and nothing is written.
-    let mut foreign = flexrotor::sweep::point::failed_row(&flexrotor::sweep::Sweep::load(Path::new(&smoke())).unwrap(), 2, "x");
+    let mut foreign = flexrotor::sweep::point::failed_row(&Sweep::load(Path::new(&smoke())).unwrap(), 2, "x");
     foreign.0[1] = Cell::Integer(45);
     let done = ingest(&(foreign.to_json(&table.columns) + "\n"));
     let stderr = String::from_utf8_lossy(&done.stderr);

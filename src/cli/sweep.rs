@@ -1,4 +1,4 @@
-//! `flexrotor sweep <sweep.toml> --out results.csv|jsonl`: every point of a design-space sweep
+//! `flexrotor sweep <sweep.toml> --out results.csv|jsonl|parquet`: every point of a design-space sweep
 //! on all local cores, one row per point, resuming from the rows already in the results file;
 //! `--point K` runs one point (the Dask driver's workers), `--pending` lists the points still to
 //! run and `--ingest` appends rows computed elsewhere. `flexrotor sweep-plot` draws a results
@@ -22,7 +22,7 @@ use super::CommandResult;
 pub struct SweepArgs {
     /// The sweep file (format: docs/sweep.md).
     sweep: PathBuf,
-    /// Results file, `.csv` or `.jsonl` (`-`: JSON lines on stdout). Points already in it are
+    /// Results file, `.csv`, `.jsonl` or `.parquet` (`-`: JSON lines on stdout). Points already in it are
     /// skipped: an interrupted sweep resumes.
     #[arg(long)]
     out: PathBuf,
@@ -48,7 +48,7 @@ pub fn run(args: &SweepArgs) -> CommandResult {
         let done = done_points(&args.out, &columns(&sweep))?;
         return super::print_json(&(0..sweep.len()).filter(|k| !done.contains(k)).collect::<Vec<_>>());
     }
-    let mut results = ResultsFile::open(&args.out, columns(&sweep))?;
+    let mut results = ResultsFile::open(&args.out, &sweep)?;
     let pending: Vec<usize> = (0..sweep.len()).filter(|k| !results.done().contains(k)).collect();
     if args.ingest {
         return ingest(&sweep, &mut results);
@@ -153,7 +153,7 @@ fn ingested_row(sweep: &Sweep, line: &str, columns: &[String]) -> Result<Row, St
 /// Arguments of `flexrotor sweep-plot`.
 #[derive(clap::Args)]
 pub struct SweepPlotArgs {
-    /// A results file of `flexrotor sweep` (.csv or .jsonl).
+    /// A results file of `flexrotor sweep` (.csv, .jsonl or .parquet).
     results: PathBuf,
     /// Column on the horizontal axis.
     #[arg(long)]

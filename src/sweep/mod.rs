@@ -3,10 +3,12 @@
 //! one output row per point (docs/sweep.md).
 //!
 //! [`spec`] reads the sweep file and builds each point's case; [`point`] runs a point into a
-//! [`Row`]; [`results`] writes and reads the results files (CSV or JSON lines), which record
+//! [`Row`]; [`results`] writes and reads the results files (CSV, JSON lines or Parquet, the
+//! last through [`parquet`]), which record
 //! every point with its inputs, status and outputs, so that an interrupted sweep resumes where
 //! it stopped.
 
+pub mod parquet;
 pub mod point;
 pub mod results;
 pub mod spec;

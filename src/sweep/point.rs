@@ -7,6 +7,7 @@ use crate::stability::rotor::{self, RotorOptions};
 use crate::trim::coupled::{TrimProblem, TrimSolution};
 use crate::trim::solver::NewtonOptions;
 
+use super::parquet::ColumnType;
 use super::spec::{Analysis, Sweep};
 use super::{Cell, Row, SweepError};
 
@@ -42,6 +43,16 @@ pub const OUTPUTS: [&str; 27] = [
     "torsion1_damping_ratio",
     "stability_modes",
 ];
+
+/// The type of output column `name`: the iteration count an integer, the stability table's
+/// labels text, every other output a number.
+pub fn output_type(name: &str) -> ColumnType {
+    match name {
+        "trim_iterations" => ColumnType::Integer,
+        "stability_modes" => ColumnType::Text,
+        _ => ColumnType::Number,
+    }
+}
 
 /// Modes whose stability entries become columns, by their table label: the regressive flap and
 /// lag modes (the paper's Figs. 7 and 10 plot the regressive lag) and the collective torsion.

@@ -1,13 +1,16 @@
-//! Results files: one row per point, as CSV (a header line, then RFC 4180 records) or JSON
-//! lines (one object per point, keys in column order). Numbers are written in their shortest
-//! form that reads back to the same `f64`; missing values are empty (CSV) or `null` (JSON).
-//! Rows are appended and flushed one at a time in the order the points finish, so a results
-//! file is always a valid record of the points done, from which a sweep resumes.
+//! Results files: one row per point, as CSV (a header line, then RFC 4180 records), JSON
+//! lines (one object per point, keys in column order) or Parquet (typed columns, [`parquet`]).
+//! Numbers are written in their shortest form that reads back to the same `f64` (Parquet: the
+//! `f64` itself); missing values are empty (CSV), `null` (JSON, Parquet). Rows are written
+//! one at a time in the order the points finish, so a results file is always a valid record of
+//! the points done, from which a sweep resumes.
 
 use std::collections::BTreeSet;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use super::parquet::{self, ColumnType};
+use super::point::output_type;
 use super::spec::Sweep;
 use super::{Cell, Row, SweepError};
 
@@ -20,6 +23,26 @@ pub fn columns(sweep: &Sweep) -> Vec<String> {
     columns
 }
 
+/// The types of a sweep's columns (in [`columns`] order), as a Parquet file stores them: a
+/// parameter is an integer column if all its values are integers, a number column if all are
+/// numbers (integers among reals are stored as reals), else text.
+pub fn column_types(sweep: &Sweep) -> Vec<ColumnType> {
+    let mut types = vec![ColumnType::Integer];
+    types.extend(sweep.parameters.iter().map(|p| {
+        let cells: Vec<Cell> = p.values.iter().map(Cell::from_toml).collect();
+        if cells.iter().all(|c| matches!(c, Cell::Integer(_))) {
+            ColumnType::Integer
+        } else if cells.iter().all(|c| c.as_f64().is_some()) {
+            ColumnType::Number
+        } else {
+            ColumnType::Text
+        }
+    }));
+    types.extend([ColumnType::Text, ColumnType::Text]);
+    types.extend(sweep.outputs.iter().map(|o| output_type(o)));
+    types
+}
+
 /// A results file format, from the file's extension.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Format {
@@ -27,18 +50,20 @@ pub enum Format {
     Csv,
     /// One JSON object per line (`.jsonl`, and `-` for stdout).
     Jsonl,
+    /// Apache Parquet (`.parquet`).
+    Parquet,
 }
 
 impl Format {
-    /// The format of `path`: `.csv` or `.jsonl`; `.parquet` and others are refused.
+    /// The format of `path`: `.csv`, `.jsonl` or `.parquet`; others are refused.
     pub fn of(path: &Path) -> Result<Self, SweepError> {
         let error = |message: String| SweepError::Results { file: path.display().to_string(), message };
         match path.extension().and_then(|e| e.to_str()) {
             _ if path.as_os_str() == "-" => Ok(Format::Jsonl),
             Some("csv") => Ok(Format::Csv),
             Some("jsonl") => Ok(Format::Jsonl),
-            Some("parquet") => Err(error("Parquet output is not built in (docs/sweep.md explains why): write .csv or .jsonl and convert it, e.g. with pyarrow.csv".into())),
-            _ => Err(error("unknown results format: the file name must end in .csv or .jsonl".into())),
+            Some("parquet") => Ok(Format::Parquet),
+            _ => Err(error("unknown results format: the file name must end in .csv, .jsonl or .parquet".into())),
         }
     }
 }
@@ -120,16 +145,20 @@ pub struct Table {
 
 impl Table {
     /// Reads a results file (format from its extension); the columns of JSON lines are the
-    /// first row's keys, or `columns` if given (then every row must have exactly those).
+    /// first row's keys, or `columns` if given (then every row must have exactly those); those
+    /// of CSV and Parquet are the file's own.
     pub fn read(path: &Path, columns: Option<&[String]>) -> Result<Self, SweepError> {
+        let format = Format::of(path)?;
+        if format == Format::Parquet {
+            let (columns, rows) = parquet::read(path).map_err(|m| results_error(path, m))?;
+            return Ok(Self { columns, rows });
+        }
         let text = std::fs::read_to_string(path).map_err(|e| results_error(path, format!("cannot read: {e}")))?;
         if !text.is_empty() && !text.ends_with('\n') {
             return Err(results_error(path, "the last row is incomplete (an interrupted write?): delete that line and run again"));
         }
-        match Format::of(path)? {
-            Format::Csv => Self::from_csv(&text).map_err(|m| results_error(path, m)),
-            Format::Jsonl => Self::from_jsonl(&text, columns).map_err(|m| results_error(path, m)),
-        }
+        let table = if format == Format::Csv { Self::from_csv(&text) } else { Self::from_jsonl(&text, columns) };
+        table.map_err(|m| results_error(path, m))
     }
 
     fn from_csv(text: &str) -> Result<Self, String> {
@@ -182,42 +211,72 @@ fn json_keys(text: &str) -> Result<Vec<String>, serde_json::Error> {
 /// The points already in the results file at `path`, which must have `columns`; none if it
 /// does not exist or is empty.
 pub fn done_points(path: &Path, columns: &[String]) -> Result<BTreeSet<usize>, SweepError> {
+    Ok(existing_rows(path, columns)?.iter().filter_map(Row::point).collect())
+}
+
+/// The rows already in the results file at `path`, which must have `columns`; none if it does
+/// not exist or is empty.
+fn existing_rows(path: &Path, columns: &[String]) -> Result<Vec<Row>, SweepError> {
     if path.as_os_str() == "-" || !std::fs::metadata(path).map(|m| m.len() > 0).unwrap_or(false) {
-        return Ok(BTreeSet::new());
+        return Ok(Vec::new());
     }
     let table = Table::read(path, Some(columns))?;
     if table.columns != columns {
         return Err(results_error(path, format!("its columns ({}) are not this sweep's ({}): write to another file", table.columns.join(", "), columns.join(", "))));
     }
-    Ok(table.rows.iter().filter_map(Row::point).collect())
+    Ok(table.rows)
 }
 
 /// A results file open for appending rows, knowing the points it already holds.
 pub struct ResultsFile {
     path: PathBuf,
-    format: Format,
     columns: Vec<String>,
     done: BTreeSet<usize>,
-    file: Box<dyn Write>,
+    sink: Sink,
+}
+
+/// Where appended rows go.
+enum Sink {
+    /// CSV or JSON lines: each row appended to the open file and flushed.
+    Lines { format: Format, file: Box<dyn Write> },
+    /// Parquet: all the file's rows, the file rewritten whole at each append.
+    Parquet { types: Vec<ColumnType>, rows: Vec<Row> },
 }
 
 impl ResultsFile {
-    /// Opens `path` for the rows of `columns`: `-` is stdout (JSON lines); an existing file
-    /// must have the same columns, and its points count as done; a new file gets its header.
-    pub fn open(path: &Path, columns: Vec<String>) -> Result<Self, SweepError> {
-        let format = Format::of(path)?;
+    /// Opens `path` for the rows of `sweep`: `-` is stdout (JSON lines); an existing file must
+    /// have the sweep's columns, and its points count as done; a new file gets its header
+    /// (CSV) or is written with its schema and no rows (Parquet).
+    pub fn open(path: &Path, sweep: &Sweep) -> Result<Self, SweepError> {
+        let (format, columns) = (Format::of(path)?, columns(sweep));
         if path.as_os_str() == "-" {
-            return Ok(Self { path: path.to_path_buf(), format, columns, done: BTreeSet::new(), file: Box::new(std::io::stdout()) });
+            let sink = Sink::Lines { format, file: Box::new(std::io::stdout()) };
+            return Ok(Self { path: path.to_path_buf(), columns, done: BTreeSet::new(), sink });
         }
-        let existing = std::fs::metadata(path).map(|m| m.len() > 0).unwrap_or(false);
-        let done = done_points(path, &columns)?;
-        let file = std::fs::OpenOptions::new().create(true).append(true).open(path).map_err(|e| results_error(path, format!("cannot open for writing: {e}")))?;
-        let mut results = Self { path: path.to_path_buf(), format, columns, done, file: Box::new(file) };
-        if !existing && format == Format::Csv {
-            let header = results.columns.clone();
-            results.write_line(&csv_line(&header))?;
+        let rows = existing_rows(path, &columns)?;
+        let done = rows.iter().filter_map(Row::point).collect();
+        let new = rows.is_empty() && !std::fs::metadata(path).map(|m| m.len() > 0).unwrap_or(false);
+        let sink = match format {
+            Format::Parquet => Sink::Parquet { types: column_types(sweep), rows },
+            _ => {
+                let file = std::fs::OpenOptions::new().create(true).append(true).open(path).map_err(|e| results_error(path, format!("cannot open for writing: {e}")))?;
+                Sink::Lines { format, file: Box::new(file) }
+            }
+        };
+        let mut results = Self { path: path.to_path_buf(), columns, done, sink };
+        if new {
+            results.write_start()?;
         }
         Ok(results)
+    }
+
+    /// The start of a new file: the CSV header, or the Parquet file without rows.
+    fn write_start(&mut self) -> Result<(), SweepError> {
+        match &mut self.sink {
+            Sink::Lines { format: Format::Csv, file } => write_line(&self.path, file, &csv_line(&self.columns)),
+            Sink::Lines { .. } => Ok(()),
+            Sink::Parquet { types, rows } => parquet::write(&self.path, &self.columns, types, rows).map_err(|m| results_error(&self.path, m)),
+        }
     }
 
     /// Points already in the file.
@@ -239,16 +298,20 @@ impl ResultsFile {
         if !self.done.insert(point) {
             return Err(results_error(&self.path, format!("point {point} is already in the file")));
         }
-        let line = match self.format {
-            Format::Csv => csv_line(&row.csv_fields()),
-            Format::Jsonl => row.to_json(&self.columns) + "\n",
-        };
-        self.write_line(&line)
+        match &mut self.sink {
+            Sink::Lines { format: Format::Csv, file } => write_line(&self.path, file, &csv_line(&row.csv_fields())),
+            Sink::Lines { file, .. } => write_line(&self.path, file, &(row.to_json(&self.columns) + "\n")),
+            Sink::Parquet { types, rows } => {
+                rows.push(row.clone());
+                parquet::write(&self.path, &self.columns, types, rows).map_err(|m| results_error(&self.path, format!("point {point}: {m}")))
+            }
+        }
     }
+}
 
-    fn write_line(&mut self, line: &str) -> Result<(), SweepError> {
-        self.file.write_all(line.as_bytes()).and_then(|()| self.file.flush()).map_err(|e| results_error(&self.path, format!("cannot write: {e}")))
-    }
+/// Writes `line` to the results file at `path` and flushes it.
+fn write_line(path: &Path, file: &mut Box<dyn Write>, line: &str) -> Result<(), SweepError> {
+    file.write_all(line.as_bytes()).and_then(|()| file.flush()).map_err(|e| results_error(path, format!("cannot write: {e}")))
 }
 
 /// One CSV record with its line end.
