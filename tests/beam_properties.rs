@@ -327,3 +327,23 @@ fn residual_only_assembly_matches_the_full_one() {
         assert!((a - b).abs() < 1e-10 * scale, "{a} vs {b}");
     }
 }
+
+/// The assembly without the mass pass gives the residual and the stiffness of the full one bit
+/// for bit (the mass pass feeds only the mass matrix), with the mass left zero.
+#[test]
+fn residual_and_stiffness_assembly_matches_the_symmetric_one() {
+    let case = flexrotor::case::Case::resolve("antisymmetric").unwrap();
+    let mut beam = BeamModel::from_case(&case).unwrap();
+    beam.collective = 0.12;
+    let n = assembly::global_dofs(beam.elements());
+    let q: Vec<f64> = (0..n).map(|i| 1e-3 * ((i * 7 % 11) as f64 - 5.0)).collect();
+    let full = assembly::assemble_symmetric(&beam, &q);
+    let fast = assembly::residual_and_stiffness(&beam, &q);
+    assert_eq!(fast.residual, full.residual);
+    for i in 0..n {
+        for j in 0..n {
+            assert_eq!(fast.stiffness[(i, j)].to_bits(), full.stiffness[(i, j)].to_bits(), "K[{i}][{j}]");
+            assert_eq!(fast.mass[(i, j)], 0.0);
+        }
+    }
+}

@@ -66,12 +66,26 @@ pub fn free_dofs(model: &BeamModel) -> Vec<usize> {
 /// Assemble residual and matrices, the gyroscopic one included, at the state `q` (all global
 /// DOFs). The model is assumed validated.
 pub fn assemble(model: &BeamModel, q: &[f64]) -> System {
-    assemble_parts(model, q, true)
+    assemble_parts(model, q, Matrices { mass: true, gyroscopic: true })
 }
 
 /// As [`assemble`] without the gyroscopic matrix (left zero): what statics and normal modes need.
 pub fn assemble_symmetric(model: &BeamModel, q: &[f64]) -> System {
-    assemble_parts(model, q, false)
+    assemble_parts(model, q, Matrices { mass: true, gyroscopic: false })
+}
+
+/// The residual and the tangent stiffness alone (mass and gyroscopic matrices left zero): what
+/// differencing the stiffness needs, a quarter cheaper than [`assemble_symmetric`] (the mass
+/// pass over the kinetic density is skipped; residual and stiffness are the same bits).
+pub fn residual_and_stiffness(model: &BeamModel, q: &[f64]) -> System {
+    assemble_parts(model, q, Matrices { mass: false, gyroscopic: false })
+}
+
+/// Which matrices beyond the residual and the stiffness an assembly computes.
+#[derive(Clone, Copy)]
+struct Matrices {
+    mass: bool,
+    gyroscopic: bool,
 }
 
 /// The static residual `d(U - T)/dq` alone (all global DOFs) at `q`, by first-order
@@ -126,8 +140,8 @@ fn station_data<'a>(model: &BeamModel, sec: &'a crate::section::Section, trapeze
     }
 }
 
-/// Assemble, with or without the gyroscopic matrix.
-fn assemble_parts(model: &BeamModel, q: &[f64], gyroscopic: bool) -> System {
+/// Assemble the residual, the stiffness and the `matrices` asked for.
+fn assemble_parts(model: &BeamModel, q: &[f64], matrices: Matrices) -> System {
     let n = global_dofs(model.elements());
     let mut sys = System {
         residual: vec![0.0; n],
@@ -136,11 +150,11 @@ fn assemble_parts(model: &BeamModel, q: &[f64], gyroscopic: bool) -> System {
         gyroscopic: Mat::zeros(n, n),
     };
     for e in 0..model.elements() {
-        let local = element_matrices(model, e, q, gyroscopic);
+        let local = element_matrices(model, e, q, matrices);
         scatter(&mut sys, e, &local);
     }
     add_root_springs(model, q, &mut sys);
-    if gyroscopic {
+    if matrices.gyroscopic {
         add_foreshortening_coriolis(model, q, &mut sys);
     }
     sys
@@ -155,7 +169,7 @@ struct ElementMatrices {
 }
 
 /// Integrate one element by 4-point Gauss quadrature.
-fn element_matrices(model: &BeamModel, e: usize, q: &[f64], gyroscopic: bool) -> ElementMatrices {
+fn element_matrices(model: &BeamModel, e: usize, q: &[f64], matrices: Matrices) -> ElementMatrices {
     let l = model.element_length();
     let sec = &model.sections[e];
     let qe = SVector::<f64, ELEMENT_DOFS>::from_fn(|i, _| q[global_index(e, i)]);
@@ -171,7 +185,7 @@ fn element_matrices(model: &BeamModel, e: usize, q: &[f64], gyroscopic: bool) ->
         let s = xi * l;
         let st = station_data(model, sec, trapeze, e as f64 * l + s);
         add_potential(&mut out, &element::potential_fields(s, l), &qe, &st, w * l);
-        add_kinetic(&mut out, &element::kinetic_fields(s, l), &qe, &st, &moments, w * l, gyroscopic);
+        add_kinetic(&mut out, &element::kinetic_fields(s, l), &qe, &st, &moments, w * l, matrices);
     }
     out
 }
@@ -199,7 +213,7 @@ fn add_potential(
 }
 
 /// Kinetic energy at rest (`q' = 0`): residual `-B^T dT/dq`, stiffness `-B^T d2T/dq2 B`, mass
-/// `B^T d2T/dq'2 B` and, if asked, gyroscopic `B^T (H - H^T) B`. The one density is
+/// `B^T d2T/dq'2 B` (if asked) and, if asked, gyroscopic `B^T (H - H^T) B`. The one density is
 /// differentiated in three passes (positions, rates, mixed) rather than one 12-variable
 /// Hessian: the blocks are the same, at a third of the cost.
 fn add_kinetic(
@@ -209,7 +223,7 @@ fn add_kinetic(
     st: &StationData,
     moments: &MassMoments,
     weight: f64,
-    gyroscopic: bool,
+    matrices: Matrices,
 ) {
     const K: usize = KINETIC_FIELDS;
     let fields: SVector<f64, K> = b * qe;
@@ -220,12 +234,14 @@ fn add_kinetic(
     };
     let constant = |v: &SVector<f64, K>| v.map(Dual2SVec64::<K>::from_re);
     let (_, g_q, h_qq) = hessian(|pos: SVector<Dual2SVec64<K>, K>| at(&pos, &constant(&rest)), &fields);
-    let (_, _, h_dd) = hessian(|rate: SVector<Dual2SVec64<K>, K>| at(&constant(&fields), &rate), &rest);
     let bt = b.transpose();
     out.residual -= bt * g_q * weight;
     out.stiffness -= bt * h_qq * b * weight;
-    out.mass += bt * h_dd * b * weight;
-    if gyroscopic {
+    if matrices.mass {
+        let (_, _, h_dd) = hessian(|rate: SVector<Dual2SVec64<K>, K>| at(&constant(&fields), &rate), &rest);
+        out.mass += bt * h_dd * b * weight;
+    }
+    if matrices.gyroscopic {
         let (_, _, _, h_qd) = partial_hessian(
             |(pos, rate): (SVector<HyperDualSVec64<K, K>, K>, SVector<HyperDualSVec64<K, K>, K>)| {
                 let z: [HyperDualSVec64<K, K>; 2 * K] = std::array::from_fn(|i| if i < K { pos[i] } else { rate[i - K] });

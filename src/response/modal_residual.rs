@@ -150,7 +150,7 @@ fn taylor_coefficients(beam: &BeamModel, q0: &[f64], basis: &Mat<f64>, monomials
                 *qi += e * basis[(i, k)];
             }
         }
-        let sys = assembly::assemble_symmetric(beam, &q);
+        let sys = assembly::residual_and_stiffness(beam, &q);
         let r = Mat::from_fn(q.len(), 1, |i, _| sys.residual[i]);
         (basis.transpose() * r, basis.transpose() * &sys.stiffness * basis)
     };
