@@ -87,7 +87,7 @@ fn out_of_range_values_are_named() {
 fn bad_sections_are_named_when_built() {
     let case = Case::from_toml(&MINIMAL.replace("gj = 1e4", "gj = -1e4"), "my_case.toml").unwrap();
     let err = case.element_sections().unwrap_err().to_string();
-    assert!(err.contains("my_case.toml") && err.contains("sections.beam.stiffness") && err.contains("positive definite"), "{err}");
+    assert!(err.contains("my_case.toml") && err.contains("`sections.beam.gj` = -10000") && err.contains("must be positive"), "{err}");
 }
 
 #[test]

@@ -28,7 +28,7 @@ pub struct CoefficientTable {
 
 impl CoefficientTable {
     /// Bilinear interpolation; outside the tabulated range the nearest edge value is used
-    /// (clamped, not extrapolated).
+    /// (clamped, not extrapolated). A NaN angle or Mach number gives NaN.
     pub fn interpolate(&self, alpha: f64, mach: f64) -> f64 {
         let (i, fa) = bracket(&self.alpha, alpha);
         let (j, fm) = bracket(&self.mach, mach);
@@ -41,8 +41,12 @@ impl CoefficientTable {
     }
 }
 
-/// Index `i` and fraction `f` with `x` between `grid[i]` and `grid[i + 1]`, clamped to the grid.
+/// Index `i` and fraction `f` with `x` between `grid[i]` and `grid[i + 1]`, clamped to the grid;
+/// a NaN fraction for a NaN `x`.
 fn bracket(grid: &[f64], x: f64) -> (usize, f64) {
+    if x.is_nan() {
+        return (0, f64::NAN);
+    }
     let last = grid.len() - 1;
     if last == 0 || x <= grid[0] {
         return (0, 0.0);

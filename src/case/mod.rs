@@ -3,9 +3,11 @@
 //! A case names its ply materials, its cross-sections and the blade that uses them. Unknown
 //! keys, missing keys and out-of-range values are errors that name the file, the key and what
 //! was expected. The built-in cases are embedded in the binary and also live in `cases/`.
-//! The format is documented in `docs/cases.md`.
+//! The format is documented in `docs/cases.md`. [`inputs`] reads the other file a user feeds a
+//! run, the CSV input time series of `flexrotor simulate`.
 
 mod builtin;
+pub mod inputs;
 mod spec;
 
 use std::collections::BTreeMap;

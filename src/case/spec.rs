@@ -8,7 +8,7 @@ use serde::Deserialize;
 use super::{BuiltSection, Case, CaseError};
 use crate::section::box_beam::{BoxWalls, HoopCondition, ThinWalledSection};
 use crate::section::inertia::{InertiaTarget, NonstructuralMass};
-use crate::section::laminate::{Laminate, PlyMaterial};
+use crate::section::laminate::{Laminate, PlyMaterial, SectionError};
 use crate::section::{Section, SectionInertia, SectionStiffness, stacking};
 use crate::aero::PolynomialAirfoil;
 use crate::trim::vehicle::Vehicle;
@@ -62,8 +62,9 @@ impl RotorSpec {
             return Err(problem("rotor.root_cutout".into(), self.root_cutout, "must lie in [0, 1)"));
         }
         let a = &self.airfoil;
-        if !(a.c1 > 0.0 && [a.c0, a.d0, a.d1, a.d2, a.cm0, a.cm1].iter().all(|v| v.is_finite())) {
-            return Err(problem("rotor.airfoil.c1".into(), a.c1, "needs a positive lift slope and finite coefficients"));
+        positive("rotor.airfoil.c1".into(), a.c1)?;
+        for (key, v) in [("c0", a.c0), ("d0", a.d0), ("d1", a.d1), ("d2", a.d2), ("cm0", a.cm0), ("cm1", a.cm1)] {
+            finite(format!("rotor.airfoil.{key}"), v)?;
         }
         Ok(())
     }
@@ -208,11 +209,35 @@ fn problem(field: String, value: impl ToString, reason: impl ToString) -> FieldP
     (field, value.to_string(), reason.to_string())
 }
 
+/// `value` must be finite and above zero (a length, a modulus, a density, a mass).
+fn positive(field: String, value: f64) -> Result<(), FieldProblem> {
+    if value.is_finite() && value > 0.0 { Ok(()) } else { Err(problem(field, value, "must be positive and finite")) }
+}
+
+/// `value` must be finite and not below zero (a spring, a radius of gyration, an added mass).
+fn non_negative(field: String, value: f64) -> Result<(), FieldProblem> {
+    if value.is_finite() && value >= 0.0 { Ok(()) } else { Err(problem(field, value, "must be zero or positive and finite")) }
+}
+
+/// `value` must be a finite number (an offset, a coefficient).
+fn finite(field: String, value: f64) -> Result<(), FieldProblem> {
+    if value.is_finite() { Ok(()) } else { Err(problem(field, value, "must be a finite number")) }
+}
+
+/// A section-layer error as a problem of the field under `prefix` it names.
+fn section_problem(prefix: &str, error: SectionError) -> FieldProblem {
+    match error {
+        SectionError::Material { field, value, reason } => problem(format!("{prefix}.{field}"), value, reason),
+        SectionError::Geometry { field, value, reason } | SectionError::Inertia { field, value, reason } => problem(format!("{prefix}.{field}"), value, reason),
+        SectionError::Stacking(e) => problem(prefix.to_string(), format!("\"{}\"", e.input), e),
+    }
+}
+
 impl CaseFile {
     pub(super) fn validate(self, origin: &str) -> Result<Case, CaseError> {
         let invalid = |(field, value, reason): FieldProblem| CaseError::Invalid { file: origin.to_string(), field, value, reason };
         for (name, material) in &self.materials {
-            material.validate().map_err(|e| invalid(problem(format!("materials.{name}"), "", e)))?;
+            material.validate().map_err(|e| invalid(section_problem(&format!("materials.{name}"), e)))?;
         }
         let blade = self.blade.validate(&self.sections).map_err(invalid)?;
         if let Some(rotor) = &self.rotor {
@@ -236,11 +261,12 @@ impl CaseFile {
 
 impl BladeFile {
     fn validate(self, sections: &BTreeMap<String, SectionSpec>) -> Result<BladeSpec, FieldProblem> {
-        let positive = |field: &str, v: f64| {
-            if v.is_finite() && v > 0.0 { Ok(()) } else { Err(problem(format!("blade.{field}"), v, "must be positive")) }
-        };
-        positive("radius", self.radius)?;
-        positive("omega", self.omega)?;
+        positive("blade.radius".into(), self.radius)?;
+        positive("blade.omega".into(), self.omega)?;
+        if let RootSpec::Hinged { flap_spring, lag_spring, .. } = self.root {
+            non_negative("blade.root.flap_spring".into(), flap_spring)?;
+            non_negative("blade.root.lag_spring".into(), lag_spring)?;
+        }
         if !(self.hub_length >= 0.0 && self.hub_length < self.radius) {
             return Err(problem("blade.hub_length".into(), self.hub_length, "must lie in [0, radius)"));
         }
@@ -267,7 +293,7 @@ impl BladeFile {
             if !sections.contains_key(name) {
                 let field = if i == 0 { "blade.section".to_string() } else { format!("blade.element_sections[{}]", i - 1) };
                 let known = sections.keys().cloned().collect::<Vec<_>>().join(", ");
-                return Err(problem(field, name, format!("no such section (defined: {known})")));
+                return Err(problem(field, format!("\"{name}\""), format!("no such section (defined: {known})")));
             }
         }
         Ok(BladeSpec {
@@ -288,13 +314,13 @@ impl SectionSpec {
     pub(super) fn build(&self, name: &str, materials: &BTreeMap<String, PlyMaterial>) -> Result<BuiltSection, FieldProblem> {
         let field = |key: &str| format!("sections.{name}.{key}");
         match self {
-            SectionSpec::Box { material, width, depth, top, bottom, right, left, nonstructural, fill_to, hoop } => {
-                let material = materials.get(material).ok_or_else(|| {
+            SectionSpec::Box { material: material_name, width, depth, top, bottom, right, left, nonstructural, fill_to, hoop } => {
+                let material = materials.get(material_name).ok_or_else(|| {
                     let known = materials.keys().cloned().collect::<Vec<_>>().join(", ");
-                    problem(field("material"), material, format!("no such material (defined: {known})"))
+                    problem(field("material"), format!("\"{material_name}\""), format!("no such material (defined: {known})"))
                 })?;
                 let laminate = |key: &str, text: &str| -> Result<Laminate, FieldProblem> {
-                    let degrees = stacking::parse(text).map_err(|e| problem(field(key), text, e))?;
+                    let degrees = stacking::parse(text).map_err(|e| problem(field(key), format!("\"{text}\""), e))?;
                     Ok(Laminate { material: material.clone(), angles: degrees.iter().map(|d| d.to_radians()).collect() })
                 };
                 let walls = BoxWalls {
@@ -304,15 +330,20 @@ impl SectionSpec {
                     left: laminate("left", left)?,
                 };
                 let geometry = ThinWalledSection::rectangular_box(*width, *depth, walls)
-                    .map_err(|e| problem(field("width"), width, e))?
+                    .map_err(|e| section_problem(&format!("sections.{name}"), e))?
                     .with_hoop(*hoop);
                 let analysis = geometry.analyse().map_err(|e| problem(field("type"), "box", e))?;
+                if !analysis.stiffness.0.iter().all(|k| k.is_finite()) {
+                    return Err(problem(field("material"), format!("\"{material_name}\""), "the section stiffness overflows: check the material's moduli (Pa) and the section's dimensions (m)"));
+                }
                 let mut moments = geometry.structural_mass();
-                for mass in nonstructural {
+                for (k, mass) in nonstructural.iter().enumerate() {
+                    check_nonstructural(&field(&format!("nonstructural[{k}]")), mass)?;
                     moments = moments + mass.moments();
                 }
                 if let Some(target) = fill_to {
-                    moments = moments + target.filler(&moments).map_err(|e| problem(field("fill_to"), "", e))?.moments();
+                    check_fill_to(&field("fill_to"), target)?;
+                    moments = moments + target.filler(&moments).map_err(|e| section_problem(&field("fill_to"), e))?.moments();
                 }
                 let section = Section {
                     stiffness: analysis.stiffness.clone(),
@@ -322,10 +353,18 @@ impl SectionSpec {
                 Ok(BuiltSection { section, analysis: Some(analysis) })
             }
             SectionSpec::Matrix { stiffness, warping_rigidity, inertia } => {
+                for (i, row) in stiffness.iter().enumerate() {
+                    for (j, v) in row.iter().enumerate() {
+                        finite(field(&format!("stiffness[{i}][{j}]")), *v)?;
+                    }
+                }
                 let k = Matrix6::from_fn(|i, j| stiffness[i][j]);
                 direct_section(name, SectionStiffness(k), *warping_rigidity, inertia)
             }
             SectionSpec::Isotropic { ea, ga_y, ga_z, gj, ei_flap, ei_lag, warping_rigidity, inertia } => {
+                for (key, v) in [("ea", ea), ("ga_y", ga_y), ("ga_z", ga_z), ("gj", gj), ("ei_flap", ei_flap), ("ei_lag", ei_lag)] {
+                    positive(field(key), *v)?;
+                }
                 let k = SectionStiffness::isotropic(*ea, *ga_y, *ga_z, *gj, *ei_flap, *ei_lag);
                 direct_section(name, k, *warping_rigidity, inertia)
             }
@@ -343,16 +382,31 @@ fn direct_section(name: &str, stiffness: SectionStiffness, warping_rigidity: f64
     if k.cholesky().is_none() {
         return Err(problem(field("stiffness"), "", "must be positive definite (every diagonal term positive, couplings bounded)"));
     }
-    if !(warping_rigidity >= 0.0) {
-        return Err(problem(field("warping_rigidity"), warping_rigidity, "must not be negative"));
-    }
-    if !(inertia.mass_per_length > 0.0) {
-        return Err(problem(field("inertia.mass_per_length"), inertia.mass_per_length, "must be positive"));
-    }
-    for (key, v) in [("inertia.km1", inertia.km1), ("inertia.km2", inertia.km2)] {
-        if !(v >= 0.0) {
-            return Err(problem(field(key), v, "must not be negative"));
-        }
-    }
+    non_negative(field("warping_rigidity"), warping_rigidity)?;
+    positive(field("inertia.mass_per_length"), inertia.mass_per_length)?;
+    non_negative(field("inertia.km1"), inertia.km1)?;
+    non_negative(field("inertia.km2"), inertia.km2)?;
+    finite(field("inertia.cg_y"), inertia.cg_y)?;
+    finite(field("inertia.cg_z"), inertia.cg_z)?;
     Ok(BuiltSection { section: Section { stiffness, warping_rigidity, inertia: inertia.clone() }, analysis: None })
+}
+
+/// A non-structural mass: a mass per length and radii of gyration not below zero, a finite
+/// position.
+fn check_nonstructural(at: &str, m: &NonstructuralMass) -> Result<(), FieldProblem> {
+    non_negative(format!("{at}.mass_per_length"), m.mass_per_length)?;
+    non_negative(format!("{at}.km1"), m.km1)?;
+    non_negative(format!("{at}.km2"), m.km2)?;
+    finite(format!("{at}.y"), m.y)?;
+    finite(format!("{at}.z"), m.z)
+}
+
+/// Inertia totals to fill to: a positive mass per length, radii of gyration not below zero, a
+/// finite position of the added mass.
+fn check_fill_to(at: &str, t: &InertiaTarget) -> Result<(), FieldProblem> {
+    positive(format!("{at}.mass_per_length"), t.mass_per_length)?;
+    non_negative(format!("{at}.km1"), t.km1)?;
+    non_negative(format!("{at}.km2"), t.km2)?;
+    finite(format!("{at}.y"), t.y)?;
+    finite(format!("{at}.z"), t.z)
 }

@@ -4,8 +4,9 @@
 //! the same model again.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
+use flexrotor::case::inputs::InputSeries;
 use flexrotor::case::{BUILTIN_CASES, Case};
 use flexrotor::log::{self, LogOptions, RunInfo, RunLogger};
 use flexrotor::sim::{InflowModel, Rotor, RotorInputs, SimOptions};
@@ -191,69 +192,4 @@ pub fn run(args: &SimulateArgs) -> CommandResult {
     let (summary, _) = logger.finish()?;
     eprintln!("wrote {} messages on {} channels to {}", summary.messages, summary.channels, args.log.display());
     Ok(())
-}
-
-/// A time series of inputs read from CSV, linearly interpolated, held beyond its ends.
-pub(crate) struct InputSeries {
-    /// Column names other than `time`, each one of [`RotorInputs::FIELDS`].
-    columns: Vec<&'static str>,
-    /// Rows: time and the columns' values.
-    rows: Vec<(f64, Vec<f64>)>,
-}
-
-impl InputSeries {
-    /// Reads the CSV file; errors name the file, line and column.
-    pub(crate) fn read(path: &Path) -> Result<Self, String> {
-        let file = path.display();
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{file}: cannot read the inputs: {e}"))?;
-        let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty());
-        let (_, header) = lines.next().ok_or_else(|| format!("{file}: empty, expected a header line with `time`"))?;
-        let names: Vec<&str> = header.split(',').map(str::trim).collect();
-        let time_column = names.iter().position(|n| *n == "time").ok_or_else(|| format!("{file}: line 1: no `time` column (columns: {header})"))?;
-        let mut columns = Vec::new();
-        for (i, name) in names.iter().enumerate().filter(|&(i, _)| i != time_column) {
-            let field = RotorInputs::FIELDS.iter().find(|f| *f == name).ok_or_else(|| format!("{file}: line 1, column {}: unknown input `{name}` (known: time, {})", i + 1, RotorInputs::FIELDS.join(", ")))?;
-            columns.push(*field);
-        }
-        let mut rows: Vec<(f64, Vec<f64>)> = Vec::new();
-        for (index, line) in lines {
-            let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-            if cells.len() != names.len() {
-                return Err(format!("{file}: line {}: {} values, the header has {}", index + 1, cells.len(), names.len()));
-            }
-            let mut values = Vec::with_capacity(cells.len());
-            for (c, cell) in cells.iter().enumerate() {
-                let v: f64 = cell.parse().ok().filter(|v: &f64| v.is_finite()).ok_or_else(|| format!("{file}: line {}, column {} (`{}`): `{cell}` is not a finite number", index + 1, c + 1, names[c]))?;
-                values.push(v);
-            }
-            let t = values.remove(time_column);
-            if rows.last().is_some_and(|(last, _)| t <= *last) {
-                return Err(format!("{file}: line {}, column {} (`time`): {t} does not increase", index + 1, time_column + 1));
-            }
-            rows.push((t, values));
-        }
-        if rows.is_empty() {
-            return Err(format!("{file}: no rows after the header"));
-        }
-        Ok(Self { columns, rows })
-    }
-
-    /// The inputs at time `t`: `base` with the series' columns interpolated.
-    pub(crate) fn at(&self, t: f64, base: &RotorInputs) -> RotorInputs {
-        let after = self.rows.partition_point(|(time, _)| *time <= t);
-        let value = |c: usize| match after {
-            0 => self.rows[0].1[c],
-            n if n == self.rows.len() => self.rows[n - 1].1[c],
-            n => {
-                let ((t0, v0), (t1, v1)) = (&self.rows[n - 1], &self.rows[n]);
-                v0[c] + (v1[c] - v0[c]) * (t - t0) / (t1 - t0)
-            }
-        };
-        let mut values = base.to_array();
-        for (c, name) in self.columns.iter().enumerate() {
-            let field = RotorInputs::FIELDS.iter().position(|f| f == name).expect("columns are input fields");
-            values[field] = value(c);
-        }
-        RotorInputs::from_array(values)
-    }
 }

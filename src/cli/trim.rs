@@ -90,8 +90,22 @@ struct Entry {
     residuals: BTreeMap<String, f64>,
     /// Largest residual of every Newton iterate.
     residual_history: Vec<f64>,
+    /// Every Newton iterate of a failed trim: residual norm, step, residual per equation.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    newton_history: Vec<HistoryRow>,
     #[serde(flatten)]
     solution: Option<Trimmed>,
+}
+
+/// One Newton iterate of a failed trim.
+#[derive(Serialize)]
+struct HistoryRow {
+    residual_norm: f64,
+    /// Fraction of the Newton step taken (0 at the start).
+    step_fraction: f64,
+    /// Norm of the change of the unknowns (rad and inflow ratio).
+    step_norm: f64,
+    residuals: BTreeMap<String, f64>,
 }
 
 /// What a converged trim reports.
@@ -132,6 +146,11 @@ pub fn run(args: &TrimArgs) -> CommandResult {
                     plot(dir, &case.name, mu, &BladeHistories::new(&case.name, &problem, &s))?;
                 }
                 converged(args, &case, mu, &problem, &s)
+            }
+            Err(e @ TrimError::NotConverged { .. }) => {
+                eprintln!("FAILED ({:.1} s)", clock.elapsed().as_secs_f64());
+                previous = None;
+                failed(args, &case, mu, e)
             }
             Err(e) => {
                 eprintln!("FAILED ({:.1} s)", clock.elapsed().as_secs_f64());
@@ -221,15 +240,20 @@ fn names(args: &TrimArgs) -> (&'static str, &'static str) {
 
 fn failed(args: &TrimArgs, case: &Case, mu: f64, e: TrimError) -> Entry {
     let (trim, aero) = names(args);
-    let (residuals, residual_history) = match &e {
+    let named = |equations: &[&str], r: &[f64]| equations.iter().map(|n| n.to_string()).zip(r.iter().copied()).collect::<BTreeMap<_, _>>();
+    let (residuals, residual_history, newton_history) = match &e {
         TrimError::NotConverged { equations, history, .. } => (
-            history.last().map(|h| equations.iter().map(|n| n.to_string()).zip(h.residuals.iter().copied()).collect()).unwrap_or_default(),
+            history.last().map(|h| named(equations, &h.residuals)).unwrap_or_default(),
             history.iter().map(|h| largest(&h.residuals)).collect(),
+            history
+                .iter()
+                .map(|h| HistoryRow { residual_norm: h.residual_norm(), step_fraction: h.step_fraction, step_norm: h.step_norm, residuals: named(equations, &h.residuals) })
+                .collect(),
         ),
-        _ => (BTreeMap::new(), Vec::new()),
+        _ => (BTreeMap::new(), Vec::new(), Vec::new()),
     };
     let iterations = residual_history.len();
-    Entry { case: case.name.clone(), mu, trim, aero, converged: false, iterations, error: Some(e.to_string()), residuals, residual_history, solution: None }
+    Entry { case: case.name.clone(), mu, trim, aero, converged: false, iterations, error: Some(e.to_string()), residuals, residual_history, newton_history, solution: None }
 }
 
 fn largest(v: &[f64]) -> f64 {
@@ -285,6 +309,7 @@ fn converged(args: &TrimArgs, case: &Case, mu: f64, problem: &TrimProblem, s: &T
         error: None,
         residuals,
         residual_history: s.history.iter().map(|h| largest(&h.residuals)).collect(),
+        newton_history: Vec::new(),
         solution: Some(Trimmed {
             rotor_solutions: s.evaluations,
             airload_changes: s.airload_changes.clone(),
@@ -317,13 +342,15 @@ fn plot(dir: &Path, case: &str, mu: f64, h: &BladeHistories) -> CommandResult {
     Ok(())
 }
 
+/// A converged trim as text on stdout; a failed one, its report, on stderr (never as a result).
 fn print_text(e: &Entry) {
-    println!("{} trim of `{}` at mu = {} ({} aerodynamics)", e.trim, e.case, e.mu, e.aero);
-    println!("  residuals: {}", e.residuals.iter().map(|(n, v)| format!("{n} {v:+.1e}")).collect::<Vec<_>>().join(", "));
+    let title = format!("{} trim of `{}` at mu = {} ({} aerodynamics)", e.trim, e.case, e.mu, e.aero);
     let Some(s) = &e.solution else {
-        println!("  NOT CONVERGED after {} iterations: {}", e.iterations, e.error.as_deref().unwrap_or(""));
+        eprintln!("{title}: NOT CONVERGED\n{}", e.error.as_deref().unwrap_or(""));
         return;
     };
+    println!("{title}");
+    println!("  residuals: {}", e.residuals.iter().map(|(n, v)| format!("{n} {v:+.1e}")).collect::<Vec<_>>().join(", "));
     println!("  {} iterations, {} rotor solutions, C_T/sigma {:.4}", e.iterations, s.rotor_solutions, s.ct_sigma);
     println!("  controls (deg): {}", s.controls_deg.iter().map(|(n, v)| format!("{n} {v:.3}")).collect::<Vec<_>>().join("  "));
     println!("  induced inflow {:.5}; power (kW): {}", s.induced_inflow, s.power_w.iter().map(|(n, v)| format!("{n} {:.1}", v / 1e3)).collect::<Vec<_>>().join(", "));

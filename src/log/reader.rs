@@ -4,8 +4,8 @@ use std::collections::{BTreeMap, BTreeSet, HashSet};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use mcap::read::{ChunkFlattener, Options};
 use mcap::records::{Metadata, Record};
+use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
 use serde::de::DeserializeOwned;
 use serde_json::Value;
 
@@ -96,12 +96,52 @@ impl Index {
     }
 }
 
+/// The longest record the reader accepts, chunks decompressed (bytes): far above what a run
+/// writes (a chunk of 1000 messages), and a bound on what a damaged length field can make it
+/// allocate. (`mcap::read::ChunkFlattener` sets no bound: a bit flip in a compressed chunk
+/// aborted the process on a 5e17-byte allocation.)
+const RECORD_LENGTH_LIMIT: usize = 1 << 28;
+
+/// `mcap::read::ChunkFlattener` with [`RECORD_LENGTH_LIMIT`]: the records of `bytes` in file
+/// order, chunks decompressed and their CRCs checked.
+struct Flattener<'a> {
+    bytes: &'a [u8],
+    reader: LinearReader,
+}
+
+impl<'a> Flattener<'a> {
+    fn new(bytes: &'a [u8]) -> Self {
+        let options = LinearReaderOptions::default().with_validate_chunk_crcs(true).with_record_length_limit(RECORD_LENGTH_LIMIT);
+        Self { bytes, reader: LinearReader::new_with_options(options) }
+    }
+}
+
+impl<'a> Iterator for Flattener<'a> {
+    type Item = Result<Record<'a>, mcap::McapError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        while let Some(event) = self.reader.next_event() {
+            match event {
+                Ok(LinearReadEvent::ReadRequest(need)) => {
+                    let len = need.min(self.bytes.len());
+                    self.reader.insert(len).copy_from_slice(&self.bytes[..len]);
+                    self.reader.notify_read(len);
+                    self.bytes = &self.bytes[len..];
+                }
+                Ok(LinearReadEvent::Record { data, opcode }) => return Some(mcap::parse_record(opcode, data).map(Record::into_owned)),
+                Err(error) => return Some(Err(error)),
+            }
+        }
+        None
+    }
+}
+
 /// The records of a log in file order, chunks decompressed (CRC checked). A record that does
 /// not parse ends the iteration: with an error, or when recovering, silently, keeping the
 /// reason in `stop`.
 struct Records<'a> {
     file: &'a str,
-    inner: Result<ChunkFlattener<'a>, Option<mcap::McapError>>,
+    inner: Result<Flattener<'a>, Option<mcap::McapError>>,
     recovering: bool,
     messages: u64,
     stop: Option<String>,
@@ -109,8 +149,7 @@ struct Records<'a> {
 
 impl<'a> Records<'a> {
     fn new(file: &'a str, bytes: &'a [u8], recovering: bool) -> Self {
-        let inner = ChunkFlattener::new_with_options(bytes, Options::ValidateChunkCrcs.into()).map_err(Some);
-        Self { file, inner, recovering, messages: 0, stop: None }
+        Self { file, inner: Ok(Flattener::new(bytes)), recovering, messages: 0, stop: None }
     }
 
     /// Ends the iteration at `error`: the error itself, or nothing when recovering.

@@ -65,7 +65,7 @@ impl PlyMaterial {
             return Err(SectionError::Material {
                 field: "nu12",
                 value: self.nu12,
-                reason: "must satisfy nu12^2 < e1/e2 for a positive-definite ply",
+                reason: "makes 1 - nu12 nu21 (nu21 = nu12 e2/e1) zero or negative, so the ply compliance is not positive definite: |nu12| must be below sqrt(e1/e2)",
             });
         }
         Ok(())

@@ -31,6 +31,8 @@ use crate::response::blade::{InflowField, ModalBlade, Operating, PitchControls};
 use crate::response::fet::{FetOptions, NewtonMatrix, PeriodicResponse, solve_periodic, solve_periodic_reusing};
 use crate::response::unsteady::leishman_beddoes_correction;
 
+pub use super::error::{TrimCondition, TrimError};
+use super::error::check_flight_range;
 use super::solver::{Iterate, NewtonError, NewtonOptions, Solution, solve_from};
 use super::vehicle::{Equilibrium, FlightCondition, TrimControls, Vehicle};
 
@@ -83,35 +85,6 @@ impl WindTunnel {
             TunnelTarget::HubMoments => vec!["C_T / C_T* - 1", "Mx / TR", "My / TR", "inflow"],
         }
     }
-}
-
-/// Errors of the coupled trim.
-#[derive(Debug, thiserror::Error)]
-pub enum TrimError {
-    /// The case lacks what a trim needs.
-    #[error("{case}: cannot trim: {reason}")]
-    Case { case: String, reason: String },
-    /// The blade model could not be built.
-    #[error(transparent)]
-    Beam(#[from] crate::beam::BeamError),
-    /// No convergence; every iterate is kept.
-    #[error("{}", describe_failure(equations, history, reason))]
-    NotConverged { reason: String, equations: Vec<&'static str>, history: Vec<Iterate> },
-    /// A rotor response or inflow evaluation failed.
-    #[error("trim evaluation failed: {0}")]
-    Evaluation(String),
-}
-
-fn describe_failure(equations: &[&str], history: &[Iterate], reason: &str) -> String {
-    let mut text = format!("trim did not converge ({reason}) after {} iterations", history.len());
-    if let Some(last) = history.last() {
-        text += "; last residuals:";
-        for (name, r) in equations.iter().zip(&last.residuals) {
-            text += &format!(" {name} = {r:+.2e}");
-        }
-        text += ". Try a lower advance ratio first and continue from its trim, or check the vehicle data";
-    }
-    text
 }
 
 /// One residual evaluation: residuals, flight condition, response, mean hub loads.
@@ -183,14 +156,19 @@ impl TrimProblem {
         let bad = |reason: String| TrimError::Case { case: case.name.clone(), reason };
         let rotor = case.rotor.clone().ok_or_else(|| bad("the case has no [rotor] table".into()))?;
         let vehicle = case.vehicle.clone().ok_or_else(|| bad("the case has no [vehicle] table".into()))?;
-        if !(0.0..=0.5).contains(&mu) || !(density > 0.0) {
-            return Err(bad(format!("advance ratio {mu} must lie in [0, 0.5] and density {density} be positive")));
+        if !(density.is_finite() && density > 0.0) {
+            return Err(bad(format!("air density {density} kg/m^3 must be positive and finite")));
         }
         let mut beam = BeamModel::from_case(case)?;
+        let free = crate::beam::assembly::free_dofs(&beam).len();
+        if !(1..=free).contains(&modes) {
+            return Err(bad(format!("{modes} blade modes asked for: the blade has {free} free degrees of freedom, give 1 to {free}")));
+        }
         let tip_speed = beam.omega * beam.radius;
         let flight = FlightCondition { airspeed: mu * tip_speed, density, omega: beam.omega };
         let solidity = rotor.solidity(beam.radius);
         let ct = vehicle.weight / (density * std::f64::consts::PI * beam.radius.powi(2) * tip_speed * tip_speed);
+        check_flight_range(mu, ct / solidity, "the [vehicle] weight").map_err(bad)?;
         beam.collective = collective_guess(ct, solidity, rotor.airfoil.c1);
         let mut aero = SectionParameters::new(rotor.chord, Airfoil::Polynomial(rotor.airfoil)).map_err(|e| bad(e.to_string()))?;
         aero.air_density = density;
@@ -203,11 +181,20 @@ impl TrimProblem {
     /// Sets the weight so that the thrust coefficient over solidity at the trim is about
     /// `ct_over_sigma` (exactly, when the rotor carries the whole weight along the shaft).
     pub fn set_thrust_over_solidity(&mut self, ct_over_sigma: f64) -> Result<(), TrimError> {
-        if !(ct_over_sigma > 0.0 && ct_over_sigma < 0.3) {
-            return Err(TrimError::Case { case: "--ct-sigma".into(), reason: format!("C_T/sigma = {ct_over_sigma} must lie in (0, 0.3)") });
-        }
+        check_flight_range(self.advance_ratio(), ct_over_sigma, "the thrust target").map_err(|reason| TrimError::Case { case: "--ct-sigma".into(), reason })?;
         self.vehicle.weight = ct_over_sigma * self.solidity * self.thrust_scale();
         Ok(())
+    }
+
+    /// The advance ratio V / (Omega R) of the flight condition.
+    pub fn advance_ratio(&self) -> f64 {
+        self.flight.airspeed / (self.flight.omega * self.blade.beam.radius)
+    }
+
+    /// The flight condition of the problem as a failure report states it, at thrust
+    /// coefficient `ct`.
+    fn condition(&self, ct: f64) -> TrimCondition {
+        TrimCondition { mu: self.advance_ratio(), ct_over_sigma: ct / self.solidity, modes: self.blade.mode_count(), unsteady: self.aero == AeroModel::LeishmanBeddoes }
     }
 
     /// `rho pi R^2 (Omega R)^2` (N): thrust over thrust coefficient.
@@ -264,7 +251,8 @@ impl TrimProblem {
             r.push(self.inflow_residual(x[6], op, hub));
             r
         };
-        let mut s = self.with_airloads(start, options, &EQUATIONS, |x| self.operating(x), residuals)?;
+        let condition = self.condition(self.vehicle.weight / self.thrust_scale());
+        let mut s = self.with_airloads(start, options, &EQUATIONS, &condition, |x| self.operating(x), residuals)?;
         s.controls = TrimControls::from_array(std::array::from_fn(|i| s.history.last().map_or(start[i], |h| h.x[i])));
         s.induced_inflow = s.history.last().map_or(start[6], |h| h.x[6]);
         s.equilibrium = Some(self.vehicle.equilibrium(&s.controls, &self.flight, &s.mean_hub_loads));
@@ -274,11 +262,10 @@ impl TrimProblem {
     /// Solves the wind-tunnel trim (unknowns theta_75, theta_1c, theta_1s, lambda_i) at the
     /// problem's advance ratio `V / (Omega R)`.
     pub fn solve_wind_tunnel(&self, tunnel: &WindTunnel, options: &NewtonOptions) -> Result<TrimSolution, TrimError> {
-        if !(tunnel.thrust_coefficient > 0.0 && tunnel.alpha_s.abs() < 0.5) {
-            return Err(TrimError::Case {
-                case: "wind tunnel".into(),
-                reason: format!("thrust coefficient {} must be positive and |alpha_s| = {} rad below 0.5", tunnel.thrust_coefficient, tunnel.alpha_s),
-            });
+        let bad = |reason: String| TrimError::Case { case: "wind tunnel".into(), reason };
+        check_flight_range(self.advance_ratio(), tunnel.thrust_coefficient / self.solidity, "the thrust target").map_err(bad)?;
+        if !(tunnel.alpha_s.abs() < 0.5) {
+            return Err(bad(format!("shaft tilt |alpha_s| = {} rad must be below 0.5", tunnel.alpha_s)));
         }
         let full = |x: &[f64]| [x[0], x[1], x[2], 0.0, tunnel.alpha_s, 0.0, x[3]];
         let thrust = tunnel.thrust_coefficient * self.thrust_scale();
@@ -295,7 +282,7 @@ impl TrimProblem {
         let lambda_i = crate::inflow::glauert_inflow(ct, mu, 0.0).map(|m| m.lambda_induced).unwrap_or((0.5 * ct).sqrt());
         let start = [collective_guess(ct, self.solidity, self.blade_lift_slope()), 0.0, 0.0, lambda_i];
         let equations = tunnel.equations();
-        let mut s = self.with_airloads(&start, options, &equations, |x| self.operating(&full(x)), residuals)?;
+        let mut s = self.with_airloads(&start, options, &equations, &self.condition(ct), |x| self.operating(&full(x)), residuals)?;
         let x = s.history.last().map_or(start.to_vec(), |h| h.x.clone());
         s.controls = TrimControls { theta_75: x[0], theta_1c: x[1], theta_1s: x[2], theta_tail: 0.0, alpha_s: tunnel.alpha_s, phi_s: 0.0 };
         s.induced_inflow = x[3];
@@ -313,7 +300,15 @@ impl TrimProblem {
     /// The trim with the problem's aerodynamics: one Newton trim for quasi-steady; for
     /// Leishman-Beddoes the delta-airloads iteration, each trim starting from the last one's
     /// unknowns and Jacobian.
-    fn with_airloads<O, R>(&self, start: &[f64], options: &NewtonOptions, equations: &[&'static str], operating: O, residuals: R) -> Result<TrimSolution, TrimError>
+    fn with_airloads<O, R>(
+        &self,
+        start: &[f64],
+        options: &NewtonOptions,
+        equations: &[&'static str],
+        condition: &TrimCondition,
+        operating: O,
+        residuals: R,
+    ) -> Result<TrimSolution, TrimError>
     where
         O: Fn(&[f64]) -> Result<Operating, TrimError>,
         R: Fn(&[f64], &Operating, &ModalBlade, &PeriodicResponse, &HubLoads) -> Vec<f64>,
@@ -321,14 +316,14 @@ impl TrimProblem {
         let mut blade = self.blade.clone();
         let (mut x, mut jacobian, mut evaluations, mut changes) = (start.to_vec(), None, 0, Vec::new());
         loop {
-            let (solution, last) = self.newton(&blade, &x, jacobian, options, equations, &operating, &residuals)?;
+            let (solution, last) = self.newton(&blade, &x, jacobian, options, equations, condition, &operating, &residuals)?;
             evaluations += solution.evaluations;
             let done = self.aero == AeroModel::QuasiSteady || changes.len() + 1 >= AIRLOAD_PASSES || changes.last().is_some_and(|c| *c < AIRLOAD_TOLERANCE);
             if done {
                 let converged = self.aero == AeroModel::QuasiSteady || changes.last().is_some_and(|c| *c < AIRLOAD_TOLERANCE);
                 if !converged {
                     let reason = format!("the Leishman-Beddoes airload correction still changed by {:.1e} after {AIRLOAD_PASSES} trims", changes.last().copied().unwrap_or(f64::NAN));
-                    return Err(TrimError::NotConverged { reason, equations: equations.to_vec(), history: solution.history });
+                    return Err(TrimError::NotConverged { reason, equations: equations.to_vec(), history: solution.history, condition: condition.clone() });
                 }
                 return Ok(TrimSolution {
                     controls: TrimControls::default(),
@@ -366,6 +361,7 @@ impl TrimProblem {
         jacobian: Option<DMatrix<f64>>,
         options: &NewtonOptions,
         equations: &[&'static str],
+        condition: &TrimCondition,
         operating: &O,
         residuals: &R,
     ) -> Result<(Solution, Evaluation), TrimError>
@@ -399,8 +395,13 @@ impl TrimProblem {
         });
         let solution = match solution {
             Ok(s) => s,
-            Err(NewtonError::NotConverged { reason, history }) => return Err(TrimError::NotConverged { reason, equations: equations.to_vec(), history }),
-            Err(NewtonError::Evaluation { source, .. }) => return Err(TrimError::Evaluation(source)),
+            Err(NewtonError::NotConverged { reason, history }) => {
+                return Err(TrimError::NotConverged { reason, equations: equations.to_vec(), history, condition: condition.clone() });
+            }
+            Err(NewtonError::Evaluation { iteration, source, history }) => {
+                let reason = format!("the rotor response failed at iteration {iteration}: {source}");
+                return Err(TrimError::NotConverged { reason, equations: equations.to_vec(), history, condition: condition.clone() });
+            }
         };
         let kept = last.borrow_mut().take().filter(|(x, _)| *x == solution.x).map(|(_, e)| e);
         let evaluation = match kept {

@@ -3,6 +3,7 @@
 //! iteration history when it fails.
 
 pub mod coupled;
+pub mod error;
 pub mod power;
 pub mod solver;
 pub mod vehicle;
