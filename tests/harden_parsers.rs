@@ -103,6 +103,20 @@ fn use_accepted(case: &Case) {
     let _ = BeamModel::from_case(case).map(|beam| beam.validate());
 }
 
+/// Up to `most - 1` bytes of a text `len` bytes long, each set to any value.
+fn byte_edits(len: usize, most: usize) -> impl Strategy<Value = Vec<(usize, u8)>> {
+    prop::collection::vec((0..len, any::<u8>()), 1..most)
+}
+
+/// `text` with the bytes of `edits` set, read back as UTF-8 (invalid sequences replaced).
+fn with_bytes(text: &str, edits: Vec<(usize, u8)>) -> String {
+    let mut bytes = text.as_bytes().to_vec();
+    for (at, b) in edits {
+        bytes[at] = b;
+    }
+    String::from_utf8_lossy(&bytes).into_owned()
+}
+
 fn runner(cases: u32) -> TestRunner {
     TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() })
 }
@@ -160,14 +174,9 @@ fn a_deleted_required_key_is_named() {
 
 #[test]
 fn case_text_with_random_bytes_never_panics() {
-    let text = baseline_text().as_bytes().to_vec();
-    let strategy = prop::collection::vec((0..text.len(), any::<u8>()), 1..8);
-    fuzz("case TOML (random bytes in the text)", 8000, strategy, |edits| {
-        let mut bytes = text.clone();
-        for (at, b) in edits {
-            bytes[at] = b;
-        }
-        match Case::from_toml(&String::from_utf8_lossy(&bytes), ORIGIN) {
+    let text = baseline_text();
+    fuzz("case TOML (random bytes in the text)", 8000, byte_edits(text.len(), 8), |edits| {
+        match Case::from_toml(&with_bytes(text, edits), ORIGIN) {
             Ok(case) => use_accepted(&case),
             Err(e) => check_rejection(&e),
         }
@@ -252,12 +261,8 @@ fn c81_tables_round_trip_and_damage_is_a_named_error() {
         }
         Ok(())
     });
-    fuzz("C81 (random bytes)", 20000, prop::collection::vec((0..text.len(), any::<u8>()), 1..6), |edits| {
-        let mut bytes = text.clone().into_bytes();
-        for (at, b) in edits {
-            bytes[at] = b;
-        }
-        if let Err(e) = C81Table::parse(&String::from_utf8_lossy(&bytes), "fuzz.c81") {
+    fuzz("C81 (random bytes)", 20000, byte_edits(text.len(), 6), |edits| {
+        if let Err(e) = C81Table::parse(&with_bytes(&text, edits), "fuzz.c81") {
             check_c81_error(e)?;
         }
         Ok(())
@@ -325,12 +330,8 @@ fn csv_inputs_never_panic_and_name_the_place() {
         }
         Ok(())
     });
-    fuzz("CSV inputs (random bytes)", 20000, prop::collection::vec((0..CSV.len(), any::<u8>()), 1..6), |edits| {
-        let mut bytes = CSV.as_bytes().to_vec();
-        for (at, b) in edits {
-            bytes[at] = b;
-        }
-        if let Err(e) = InputSeries::parse(&String::from_utf8_lossy(&bytes), "fuzz/inputs.csv") {
+    fuzz("CSV inputs (random bytes)", 20000, byte_edits(CSV.len(), 6), |edits| {
+        if let Err(e) = InputSeries::parse(&with_bytes(CSV, edits), "fuzz/inputs.csv") {
             check_csv_error(&e)?;
         }
         Ok(())

@@ -72,7 +72,7 @@ fn advance_ratios_and_blade_loadings_where_no_trim_exists_are_refused() {
     let case = Case::resolve("baseline").unwrap();
     for mu in [-0.1, MAX_ADVANCE_RATIO + 0.1, f64::NAN] {
         let e = TrimProblem::new(&case, mu, 1.225, 8).err().expect("accepted").to_string();
-        assert!(e.contains(&format!("advance ratio mu = {mu} must lie in [0, 0.5]")), "{e}");
+        assert!(e.contains(&format!("advance ratio {mu} must lie in [0, 0.5]")), "{e}");
     }
     let mut problem = TrimProblem::new(&case, 0.2, 1.225, 8).unwrap();
     for ct_sigma in [0.4, 0.0, -0.07, f64::INFINITY] {

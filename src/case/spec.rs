@@ -391,22 +391,22 @@ fn direct_section(name: &str, stiffness: SectionStiffness, warping_rigidity: f64
     Ok(BuiltSection { section: Section { stiffness, warping_rigidity, inertia: inertia.clone() }, analysis: None })
 }
 
-/// A non-structural mass: a mass per length and radii of gyration not below zero, a finite
-/// position.
+/// A non-structural mass: a mass per length not below zero, then [`check_radii_and_position`].
 fn check_nonstructural(at: &str, m: &NonstructuralMass) -> Result<(), FieldProblem> {
     non_negative(format!("{at}.mass_per_length"), m.mass_per_length)?;
-    non_negative(format!("{at}.km1"), m.km1)?;
-    non_negative(format!("{at}.km2"), m.km2)?;
-    finite(format!("{at}.y"), m.y)?;
-    finite(format!("{at}.z"), m.z)
+    check_radii_and_position(at, [m.km1, m.km2], [m.y, m.z])
 }
 
-/// Inertia totals to fill to: a positive mass per length, radii of gyration not below zero, a
-/// finite position of the added mass.
+/// Inertia totals to fill to: a positive mass per length, then [`check_radii_and_position`].
 fn check_fill_to(at: &str, t: &InertiaTarget) -> Result<(), FieldProblem> {
     positive(format!("{at}.mass_per_length"), t.mass_per_length)?;
-    non_negative(format!("{at}.km1"), t.km1)?;
-    non_negative(format!("{at}.km2"), t.km2)?;
-    finite(format!("{at}.y"), t.y)?;
-    finite(format!("{at}.z"), t.z)
+    check_radii_and_position(at, [t.km1, t.km2], [t.y, t.z])
+}
+
+/// Radii of gyration `km1, km2` not below zero and a finite position `y, z` (m).
+fn check_radii_and_position(at: &str, [km1, km2]: [f64; 2], [y, z]: [f64; 2]) -> Result<(), FieldProblem> {
+    non_negative(format!("{at}.km1"), km1)?;
+    non_negative(format!("{at}.km2"), km2)?;
+    finite(format!("{at}.y"), y)?;
+    finite(format!("{at}.z"), z)
 }

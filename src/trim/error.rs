@@ -53,7 +53,7 @@ pub enum TrimError {
 pub fn check_flight_range(mu: f64, ct_over_sigma: f64, what: &str) -> Result<(), String> {
     if !(0.0..=MAX_ADVANCE_RATIO).contains(&mu) {
         return Err(format!(
-            "advance ratio mu = {mu} must lie in [0, {MAX_ADVANCE_RATIO}]: beyond it reverse flow covers most of the retreating blade and the quasi-steady aerodynamics does not hold"
+            "advance ratio {mu} must lie in [0, {MAX_ADVANCE_RATIO}]: beyond it reverse flow covers most of the retreating blade and the quasi-steady aerodynamics does not hold"
         ));
     }
     if !(ct_over_sigma > 0.0 && ct_over_sigma <= MAX_THRUST_OVER_SOLIDITY) {
@@ -69,7 +69,8 @@ pub fn check_flight_range(mu: f64, ct_over_sigma: f64, what: &str) -> Result<(),
 /// equation at every iterate) and suggestions.
 fn describe_failure(equations: &[&str], history: &[Iterate], reason: &str, condition: &TrimCondition) -> String {
     let iterations = history.len().saturating_sub(1);
-    let mut text = format!("trim did not converge after {iterations} Newton iterations: {reason}\n");
+    let plural = if iterations == 1 { "" } else { "s" };
+    let mut text = format!("trim did not converge after {iterations} Newton iteration{plural}: {reason}\n");
     text += &format!("  {:>4} {:>10} {:>6} {:>10}", "iter", "|r|", "step", "|dx|");
     for name in equations {
         text += &format!(" {name:>10}");
