@@ -18,7 +18,7 @@ use flexrotor::log::{Inputs, LogOptions, RunInfo, RunLog, RunLogger, TOPIC_INPUT
 use flexrotor::section::stacking;
 use flexrotor::sim::RotorInputs;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestRunner};
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
 const ORIGIN: &str = "fuzz/case.toml";
 
@@ -117,8 +117,11 @@ fn with_bytes(text: &str, edits: Vec<(usize, u8)>) -> String {
     String::from_utf8_lossy(&bytes).into_owned()
 }
 
+/// A runner of `cases` cases with a fixed seed, so that the suite is repeatable (a finding
+/// fails every run until fixed).
 fn runner(cases: u32) -> TestRunner {
-    TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() })
+    let config = Config { cases, failure_persistence: None, ..Config::default() };
+    TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
 }
 
 /// Runs `cases` cases of `strategy` through `test`, reports how many and how long.

@@ -1,7 +1,10 @@
 //! `flexrotor trim <case> --mu MU`: the coupled propulsive trim with the elastic blade (or, with
 //! `--wind-tunnel`, the isolated rotor at a given shaft tilt): controls and attitudes, power,
 //! tip deflections, root and hub loads over one revolution. `--mu FIRST:LAST:STEP` sweeps the
-//! advance ratio (progress on stderr; one entry per advance ratio).
+//! advance ratio (progress on stderr; one entry per advance ratio). A trim that does not
+//! converge is never printed as a result: its report (every iterate, what to change) goes to
+//! stderr, or with `--json` its entry says `converged: false` with the Newton history, and the
+//! exit status is 2 (docs/trim.md).
 
 use std::collections::BTreeMap;
 use std::path::Path;

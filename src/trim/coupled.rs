@@ -263,7 +263,8 @@ impl TrimProblem {
     /// problem's advance ratio `V / (Omega R)`.
     pub fn solve_wind_tunnel(&self, tunnel: &WindTunnel, options: &NewtonOptions) -> Result<TrimSolution, TrimError> {
         let bad = |reason: String| TrimError::Case { case: "wind tunnel".into(), reason };
-        check_flight_range(self.advance_ratio(), tunnel.thrust_coefficient / self.solidity, "the thrust target").map_err(bad)?;
+        let what = format!("the thrust target C_T = {}", tunnel.thrust_coefficient);
+        check_flight_range(self.advance_ratio(), tunnel.thrust_coefficient / self.solidity, &what).map_err(bad)?;
         if !(tunnel.alpha_s.abs() < 0.5) {
             return Err(bad(format!("shaft tilt |alpha_s| = {} rad must be below 0.5", tunnel.alpha_s)));
         }

@@ -57,10 +57,12 @@ pub fn check_flight_range(mu: f64, ct_over_sigma: f64, what: &str) -> Result<(),
         ));
     }
     if !(ct_over_sigma > 0.0 && ct_over_sigma <= MAX_THRUST_OVER_SOLIDITY) {
-        return Err(format!(
-            "{what}: C_T/sigma = {ct_over_sigma} must lie in (0, {MAX_THRUST_OVER_SOLIDITY}]: the mean lift coefficient 6 C_T/sigma = {:.2} is beyond the stall of a helicopter airfoil (about 1.2)",
-            6.0 * ct_over_sigma
-        ));
+        let why = if ct_over_sigma > MAX_THRUST_OVER_SOLIDITY {
+            format!("the mean lift coefficient 6 C_T/sigma = {:.2} is beyond the stall of a helicopter airfoil (about 1.2)", 6.0 * ct_over_sigma)
+        } else {
+            "a trim needs a positive thrust".to_string()
+        };
+        return Err(format!("{what}: C_T/sigma = {ct_over_sigma} must lie in (0, {MAX_THRUST_OVER_SOLIDITY}]: {why}"));
     }
     Ok(())
 }
