@@ -54,6 +54,16 @@ fn assert_channels(seen: &Value, samples: u64) {
     assert_eq!(seen["topics"][TOPIC_TF]["schema"], "foxglove.FrameTransform");
 }
 
+/// `flexrotor replay` of `log` reproduces every field of every channel exactly.
+fn assert_replays_bit_for_bit(log: &Path) {
+    for channel in replay(log) {
+        for field in channel["fields"].as_array().unwrap() {
+            assert_eq!(field["max_abs"].as_f64(), Some(0.0), "{}: {}", channel["topic"], field);
+            assert_eq!(field["mismatches"].as_u64(), Some(0), "{}: {}", channel["topic"], field);
+        }
+    }
+}
+
 /// `flexrotor replay`'s report on `log`: per channel and field the largest deviation.
 fn replay(log: &Path) -> Vec<Value> {
     let out = Command::new(env!("CARGO_BIN_EXE_flexrotor")).arg("replay").arg(log).output().unwrap();
@@ -91,17 +101,16 @@ fn a_log_stepped_at_its_interval_is_read_by_python_and_replayed_bit_for_bit() {
     assert_eq!(metadata.options["duration"].parse::<f64>().unwrap(), steps as f64 * STEP, "the importer's stop time");
     assert!(read.case_text().unwrap().contains("[rotor]"), "the case file is attached");
 
-    for channel in replay(&log) {
-        for field in channel["fields"].as_array().unwrap() {
-            assert_eq!(field["max_abs"].as_f64(), Some(0.0), "{}: {}", channel["topic"], field);
-            assert_eq!(field["mismatches"].as_u64(), Some(0), "{}: {}", channel["topic"], field);
-        }
-    }
+    assert_replays_bit_for_bit(&log);
 }
 
 /// The trim-mode log of fmpy's Co-Simulation of the FMI 2.0 FMU: every channel, fmpy's
-/// outputs, the CLI's Floquet table beside it; replay drives the model with the logged inputs
-/// exactly (its start re-trims at `flexrotor simulate`'s tolerance, docs/fmu.md).
+/// outputs, the CLI's Floquet table beside it; replay re-trims (at the tolerance the FMU and
+/// every command share, `NewtonOptions::tools`), drives the model with the logged inputs
+/// exactly and reproduces every other field to round-off: within 1e-8 in SI units (loads of
+/// order 1e4 N and N m, power 1e5 W; measured 4e-10 W at most), the round-off of fmpy's step
+/// sizes, differences of its time grid, against the replay's exact interval. (With the trim
+/// tolerances apart, the power had differed by 0.099 W.)
 #[test]
 fn a_trim_mode_log_has_the_channels_the_outputs_and_the_clis_floquet_table() {
     let dir = scratch("trim");
@@ -116,10 +125,13 @@ fn a_trim_mode_log_has_the_channels_the_outputs_and_the_clis_floquet_table() {
     assert_eq!(series(&seen["fz"]), result["hub.Fz"], "the logged Fz against fmpy's hub.Fz");
     assert_eq!(RunLog::open(&log).unwrap().metadata().unwrap().options["start"], "trim");
 
-    let replayed = replay(&log);
-    let inputs = replayed.iter().find(|c| c["topic"] == TOPIC_INPUTS).unwrap();
-    for field in inputs["fields"].as_array().unwrap() {
-        assert_eq!(field["max_abs"].as_f64(), Some(0.0), "replay drives the model with the logged inputs: {field}");
+    for channel in replay(&log) {
+        let exact = channel["topic"] == TOPIC_INPUTS;
+        for field in channel["fields"].as_array().unwrap() {
+            let deviation = field["max_abs"].as_f64().unwrap();
+            assert!(if exact { deviation == 0.0 } else { deviation < 1e-8 }, "{}: {}", channel["topic"], field);
+            assert_eq!(field["mismatches"].as_u64(), Some(0), "{}: {}", channel["topic"], field);
+        }
     }
 
     // The Floquet table beside the log is the CLI's for the same case and advance ratio.

@@ -18,9 +18,6 @@ use crate::variables::{
     floquet_slot, vr,
 };
 
-/// The trim's Newton tolerance: the one of the CLI's `trim` and `stability` commands, so that
-/// the FMU's trim and Floquet table are theirs.
-const TRIM_TOLERANCE: f64 = 1e-7;
 
 /// Which FMI interface the instance serves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -288,7 +285,7 @@ impl Instance {
         let (airspeed, mu) = (self.inputs[5], self.mu);
         let at = |e: &dyn std::fmt::Display| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}"));
         let problem = TrimProblem::new(case, mu, options.density, options.modes).map_err(|e| at(&e))?;
-        let trim = problem.solve(&NewtonOptions { tolerance: TRIM_TOLERANCE, ..NewtonOptions::default() }).map_err(|e| at(&e))?;
+        let trim = problem.solve(&NewtonOptions::tools()).map_err(|e| at(&e))?;
         rotor.start_from_trim(&trim).map_err(sim_error("starting from the trim"))?;
         self.inputs = rotor.inputs().to_array();
         let c = &trim.controls;

@@ -7,7 +7,8 @@ use std::path::Path;
 
 use flexrotor::loads::harmonics::harmonic;
 use flexrotor::trim::coupled::{AeroModel, TrimProblem, TrimSolution};
-use flexrotor::validation::{Settings, trim_options};
+use flexrotor::trim::solver::NewtonOptions;
+use flexrotor::validation::Settings;
 use plotters::prelude::*;
 
 /// Azimuth samples over one revolution.
@@ -64,7 +65,7 @@ pub fn trimmed_histories(name: &str, mu: f64, aero: AeroModel, settings: &Settin
     let mut problem = settings.trim_problem(name, mu)?;
     problem.set_thrust_over_solidity(0.07).map_err(|e| e.to_string())?;
     problem.aero = aero;
-    let s = problem.solve(&trim_options()).map_err(|e| format!("{name}: {e}"))?;
+    let s = problem.solve(&NewtonOptions::tools()).map_err(|e| format!("{name}: {e}"))?;
     Ok(BladeHistories::new(name, &problem, &s))
 }
 

@@ -121,7 +121,7 @@ impl Run {
         let mut rotor = Rotor::new(case, &self.options)?;
         let problem = TrimProblem::new(case, self.mu, self.options.density, self.options.modes)?;
         eprintln!("trimming {} at mu = {} ...", case.name, self.mu);
-        let trim = problem.solve(&NewtonOptions { tolerance: 1e-8, ..NewtonOptions::default() })?;
+        let trim = problem.solve(&NewtonOptions::tools())?;
         rotor.start_from_trim(&trim)?;
         let trimmed = *rotor.inputs();
         if self.start == Start::Rest {

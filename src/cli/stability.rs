@@ -115,7 +115,7 @@ fn point(case: &Case, mu: f64, args: &StabilityArgs, options: &RotorOptions) -> 
             let tip = problem.flight.omega * radius;
             problem.vehicle.weight = ct_sigma * sigma * args.density * std::f64::consts::PI * radius * radius * tip * tip;
         }
-        let trim = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() })?;
+        let trim = problem.solve(&NewtonOptions::tools())?;
         Ok(rotor::analyse(&problem, &trim, options)?.entries)
     })();
     match result {

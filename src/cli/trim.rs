@@ -207,7 +207,7 @@ fn problem(args: &TrimArgs, case: &Case, mu: f64) -> Result<TrimProblem, TrimErr
 }
 
 fn solve(args: &TrimArgs, problem: &TrimProblem, previous: Option<&[f64]>) -> Result<TrimSolution, TrimError> {
-    let options = NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() };
+    let options = NewtonOptions::tools();
     if args.wind_tunnel {
         let alpha_s = args.alpha_s.ok_or_else(|| TrimError::Case { case: "--wind-tunnel".into(), reason: "give the shaft tilt with --alpha-s DEG".into() })?;
         let thrust_coefficient = args.ct_sigma.map_or(problem.vehicle.weight / problem.thrust_scale(), |c| c * problem.solidity);

@@ -26,6 +26,16 @@ impl Default for NewtonOptions {
     }
 }
 
+impl NewtonOptions {
+    /// The options of every trim the tools print, plot or march from (`flexrotor trim`,
+    /// `stability`, `simulate` and `replay`, `paper`, `validate`, the FMU's trim mode): scaled
+    /// residuals below 1e-7, one tolerance so that their results agree bit for bit (a trim-mode
+    /// FMU log replays exactly).
+    pub fn tools() -> Self {
+        Self { tolerance: 1e-7, ..Self::default() }
+    }
+}
+
 /// One iteration: the unknowns reached, the residuals found there and the step taken.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Iterate {

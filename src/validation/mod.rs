@@ -60,11 +60,6 @@ impl Settings {
     }
 }
 
-/// The Newton options of every trim of the document (residuals below 1e-7).
-pub fn trim_options() -> NewtonOptions {
-    NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() }
-}
-
 /// One trimmed point: the problem and its trim, or why it failed.
 pub struct TrimPoint {
     /// Built-in case name.
@@ -124,7 +119,7 @@ pub fn compute(settings: &Settings) -> Data {
 
 fn trim_point(settings: &Settings, blade: &'static str, mu: f64, lag: bool) -> TrimPoint {
     let trim = settings.trim_problem(blade, mu).and_then(|problem| {
-        let solution = problem.solve(&trim_options()).map_err(|e| e.to_string())?;
+        let solution = problem.solve(&NewtonOptions::tools()).map_err(|e| e.to_string())?;
         Ok((problem, solution))
     });
     let lag_decay = lag.then(|| match &trim {

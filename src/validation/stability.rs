@@ -28,7 +28,7 @@ pub const BLADES: [(&str, &str, &str); 6] = [
 pub fn regressive_lag_decay(name: &str, mu: f64, options: &RotorOptions) -> Result<f64, String> {
     let case = Case::resolve(name).map_err(|e| e.to_string())?;
     let problem = TrimProblem::new(&case, mu, 1.225, 8).map_err(|e| e.to_string())?;
-    let trim = problem.solve(&NewtonOptions { tolerance: 1e-7, ..NewtonOptions::default() }).map_err(|e| e.to_string())?;
+    let trim = problem.solve(&NewtonOptions::tools()).map_err(|e| e.to_string())?;
     lag_decay(&problem, &trim, options)
 }
 
