@@ -130,6 +130,21 @@ def fmpy_ssp(archive, step, stop):
     return {name.replace("rotor.", "").replace("body.", ""): float(r[name][-1]) for name in r.dtype.names if name != "time"}
 
 
+def skip_exit_handlers_of_pythonfmu():
+    """Ends the process without running C exit handlers, after both runners have freed their
+    instances and the JSON is flushed. pythonfmu 0.7.0's Body.so keeps a static
+    std::shared_ptr<PyState> and also resets it from an __attribute__((destructor)):
+    at exit the static's destructor frees the control block, then the destructor function
+    decrements the use count inside the freed block (valgrind: "Invalid read of size 4 at
+    finalizePythonInterpreter (Body.so), 8 bytes inside a block of size 128 free'd by
+    __run_exit_handlers"; alloc'd by pythonfmu::createInstance). That write lands on glibc's
+    free-list pointer, and about 1 exit in 20 aborts with "corrupted double-linked list"
+    (docs/fmu.md). The FlexRotor FMU is not involved: the Body FMU alone in fmpy shows the
+    same invalid access. Exit handlers are all that is skipped: every FMU call, including
+    fmi2Terminate and fmi2FreeInstance, has been made by then."""
+    os._exit(0)
+
+
 if __name__ == "__main__":
     mode = sys.argv[1]
     if mode == "libcosim":
@@ -144,4 +159,5 @@ if __name__ == "__main__":
                 out[key] = run()
             except Exception as e:  # reported to the test, which names the runner that failed
                 out["errors"][key] = f"{type(e).__name__}: {e}"
-        print(json.dumps(out))
+        print(json.dumps(out), flush=True)
+        skip_exit_handlers_of_pythonfmu()
