@@ -324,7 +324,9 @@ impl Instance {
     fn outputs(&mut self) -> Result<&RotorOutputs, Problem> {
         self.prepare_if_initializing()?;
         if self.outputs.is_none() {
-            self.outputs = Some(self.rotor()?.outputs());
+            // `sample`: the derivative evaluated for the outputs is the next step's first stage.
+            let outputs = self.rotor_mut()?.sample();
+            self.outputs = Some(outputs);
         }
         Ok(self.outputs.as_ref().expect("just computed"))
     }

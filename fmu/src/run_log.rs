@@ -6,9 +6,9 @@ use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use flexrotor::case::{BUILTIN_CASES, Case};
+use flexrotor::case::Case;
 use flexrotor::log::{LogOptions, RunInfo, RunLogger, log_rotor};
-use flexrotor::sim::{InflowModel, Rotor, SimOptions};
+use flexrotor::sim::{Rotor, SimOptions};
 use flexrotor::stability::rotor::EigenvalueEntry;
 
 use crate::problem::Problem;
@@ -35,30 +35,16 @@ pub struct RunDescription<'a> {
 impl RunDescription<'_> {
     /// The metadata and the case attachment.
     fn info(&self) -> Result<RunInfo, Problem> {
-        let o = self.options;
-        let info = RunInfo::new(self.case_name, &case_text(self.case)?)
-            .option("modes", o.modes)
-            .option("aero", "quasi-steady")
-            .option("inflow", if o.inflow == InflowModel::Drees { "drees" } else { "pitt-peters" })
-            .option("azimuth_step", o.azimuth_step)
-            .option("density", o.density)
+        let text = self.case.source_text().map_err(|e| Problem::error(format!("`log_file`: the case text for the log: {e}")))?;
+        Ok(RunInfo::new(self.case_name, &text)
+            .model(self.options)
             .option("start", if self.trimmed { "trim" } else { "rest" })
             .option("mu", self.mu)
             .option("duration", self.duration.map_or_else(|| "unknown".to_string(), |d| d.to_string()))
             .option("log_interval", self.interval)
             .option("omega", self.case.blade.omega)
-            .option("source", "fmu");
-        Ok(info.build(option_env!("FLEXROTOR_BUILD").unwrap_or("unknown")))
+            .option("source", "fmu"))
     }
-}
-
-/// The case file text of a case: the built-in text or the file's.
-fn case_text(case: &Case) -> Result<String, Problem> {
-    let text = match case.origin.strip_prefix("built-in:") {
-        Some(name) => BUILTIN_CASES.iter().find(|c| c.name == name).map(|c| c.text.to_string()),
-        None => std::fs::read_to_string(&case.origin).ok(),
-    };
-    text.ok_or_else(|| Problem::error(format!("`log_file`: cannot read the text of case `{}` for the log", case.origin)))
 }
 
 /// An open log: the writer, the sampling grid and the last logged time.

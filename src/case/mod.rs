@@ -69,6 +69,17 @@ pub struct BuiltSection {
 }
 
 impl Case {
+    /// The case file's text: the embedded text of a built-in case, or the file read again.
+    pub fn source_text(&self) -> Result<String, CaseError> {
+        let known = || BUILTIN_CASES.iter().map(|c| c.name).collect::<Vec<_>>().join(", ");
+        match self.origin.strip_prefix("built-in:") {
+            Some(name) => BUILTIN_CASES.iter().find(|c| c.name == name).map(|c| c.text.to_string()).ok_or_else(|| CaseError::Unknown { name: name.to_string(), known: known() }),
+            None => std::fs::read_to_string(&self.origin).map_err(|source| CaseError::Io { file: self.origin.clone(), source }),
+        }
+    }
+}
+
+impl Case {
     /// A built-in case by name, or else a case file at that path.
     pub fn resolve(name_or_path: &str) -> Result<Self, CaseError> {
         if let Some(builtin) = BUILTIN_CASES.iter().find(|c| c.name == name_or_path) {

@@ -7,9 +7,9 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use flexrotor::case::inputs::InputSeries;
-use flexrotor::case::{BUILTIN_CASES, Case};
+use flexrotor::case::Case;
 use flexrotor::log::{self, LogOptions, RunInfo, RunLogger};
-use flexrotor::sim::{InflowModel, Rotor, RotorInputs, SimOptions};
+use flexrotor::sim::{AeroModel, InflowModel, Rotor, RotorInputs, SimOptions};
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::solver::NewtonOptions;
 
@@ -83,18 +83,12 @@ pub(crate) struct Run {
 impl Run {
     /// The metadata options (floats in Rust's shortest round-trip form).
     pub(crate) fn info(&self, case_name: &str, case_text: &str) -> RunInfo {
-        let o = &self.options;
         RunInfo::new(case_name, case_text)
-            .option("modes", o.modes)
-            .option("aero", "quasi-steady")
-            .option("inflow", if o.inflow == InflowModel::Drees { "drees" } else { "pitt-peters" })
-            .option("azimuth_step", o.azimuth_step)
-            .option("density", o.density)
+            .model(&self.options)
             .option("start", if self.start == Start::Trim { "trim" } else { "rest" })
             .option("mu", self.mu)
             .option("duration", self.duration)
             .option("log_interval", self.log_interval)
-            .build(option_env!("FLEXROTOR_BUILD").unwrap_or("unknown"))
     }
 
     /// The run of a log's metadata options.
@@ -111,8 +105,13 @@ impl Run {
             "rest" => Start::Rest,
             other => return Err(format!("{file}: metadata option `start` = `{other}` is not trim or rest")),
         };
+        let aero = match get("aero")?.as_str() {
+            "quasi-steady" => AeroModel::QuasiSteady,
+            "leishman-beddoes" => AeroModel::LeishmanBeddoes,
+            other => return Err(format!("{file}: metadata option `aero` = `{other}` is not quasi-steady or leishman-beddoes")),
+        };
         let modes = get("modes")?.parse().map_err(|_| format!("{file}: metadata option `modes` = `{}` is not a count", options["modes"]))?;
-        let options = SimOptions { modes, inflow, azimuth_step: number("azimuth_step")?, density: number("density")?, ..SimOptions::default() };
+        let options = SimOptions { modes, aero, inflow, azimuth_step: number("azimuth_step")?, density: number("density")?, ..SimOptions::default() };
         Ok(Self { options, start, mu: number("mu")?, duration: number("duration")?, log_interval: number("log_interval")? })
     }
 
@@ -151,14 +150,6 @@ impl Run {
     }
 }
 
-/// The case file text of a case: the built-in text or the file's.
-pub(crate) fn case_text(case: &Case) -> Result<String, Box<dyn std::error::Error>> {
-    match case.origin.strip_prefix("built-in:") {
-        Some(name) => Ok(BUILTIN_CASES.iter().find(|c| c.name == name).map(|c| c.text.to_string()).ok_or("unknown built-in case")?),
-        None => Ok(std::fs::read_to_string(&case.origin).map_err(|e| format!("{}: {e}", case.origin))?),
-    }
-}
-
 /// Runs `flexrotor simulate`.
 pub fn run(args: &SimulateArgs) -> CommandResult {
     if !(args.duration.is_finite() && args.duration > 0.0) {
@@ -178,7 +169,7 @@ pub fn run(args: &SimulateArgs) -> CommandResult {
     if run.log_interval > run.duration {
         return Err(format!("--duration {} is shorter than the default log interval {} s: give --log-interval", run.duration, run.log_interval).into());
     }
-    let mut logger = RunLogger::create(&args.log, &run.info(&args.case, &case_text(&case)?), LogOptions::default())?;
+    let mut logger = RunLogger::create(&args.log, &run.info(&args.case, &case.source_text()?), LogOptions::default())?;
     let samples = run.samples();
     let clock = std::time::Instant::now();
     run.march(
@@ -195,4 +186,19 @@ pub fn run(args: &SimulateArgs) -> CommandResult {
     let (summary, _) = logger.finish()?;
     eprintln!("wrote {} messages on {} channels to {}", summary.messages, summary.channels, args.log.display());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The metadata options of a run read back as the same run, Leishman-Beddoes included (so
+    /// that replay re-runs the logged aerodynamics).
+    #[test]
+    fn a_run_survives_its_metadata() {
+        for aero in [AeroModel::QuasiSteady, AeroModel::LeishmanBeddoes] {
+            let run = Run { options: SimOptions { aero, modes: 5, ..SimOptions::default() }, start: Start::Trim, mu: 0.25, duration: 0.5, log_interval: 0.01 };
+            assert_eq!(Run::from_options("run.mcap", &run.info("baseline", "").options).unwrap(), run);
+        }
+    }
 }

@@ -9,6 +9,7 @@ use mcap::records::{MessageHeader, Metadata};
 use mcap::{Attachment, Compression, WriteOptions, Writer};
 
 use super::frames::rotor_frames;
+use crate::sim::{AeroModel, InflowModel, SimOptions};
 use super::schema::ChannelSchema;
 use super::{CASE_ATTACHMENT, CASE_MEDIA_TYPE, LogError, MESSAGE_ENCODING, METADATA_NAME, SCHEMA_ENCODING, TOPIC_TF};
 
@@ -25,15 +26,31 @@ pub struct RunInfo {
     pub build: String,
 }
 
+/// The build identification: `FLEXROTOR_BUILD` at compile time, or `unknown`.
+pub const BUILD: &str = match option_env!("FLEXROTOR_BUILD") {
+    Some(build) => build,
+    None => "unknown",
+};
+
 impl RunInfo {
-    /// A run of the named case with no options and an unknown build.
+    /// A run of the named case with no options, from this [`BUILD`].
     pub fn new(case_name: &str, case_text: &str) -> Self {
         Self {
             case_name: case_name.to_string(),
             case_text: case_text.to_string(),
             options: BTreeMap::new(),
-            build: "unknown".to_string(),
+            build: BUILD.to_string(),
         }
+    }
+
+    /// The same with the marching model's options, under the keys `flexrotor replay` reads
+    /// back (`modes`, `aero`, `inflow`, `azimuth_step`, `density`; docs/logging.md).
+    pub fn model(self, o: &SimOptions) -> Self {
+        self.option("modes", o.modes)
+            .option("aero", if o.aero == AeroModel::LeishmanBeddoes { "leishman-beddoes" } else { "quasi-steady" })
+            .option("inflow", if o.inflow == InflowModel::Drees { "drees" } else { "pitt-peters" })
+            .option("azimuth_step", o.azimuth_step)
+            .option("density", o.density)
     }
 
     /// The same with one more model option.

@@ -201,6 +201,15 @@ mod tests {
     use crate::case::Case;
     use crate::trim::coupled::TrimProblem;
 
+    /// The baseline's modal blade at `mu` with `modes` modes and its polynomial residual.
+    fn baseline(mu: f64, modes: usize) -> (crate::response::blade::ModalBlade, ModalResidual) {
+        let case = Case::resolve("baseline").unwrap();
+        let blade = TrimProblem::new(&case, mu, 1.225, modes).unwrap().blade;
+        let basis = Mat::from_fn(blade.equilibrium.len(), blade.mode_count(), |i, j| blade.modes.modes[j].shape[i]);
+        let fast = ModalResidual::new(&blade.beam, &blade.equilibrium, &basis);
+        (blade, fast)
+    }
+
     /// The polynomial against the exact residual (`assembly::static_residual`) over the
     /// operating envelope: rigid pitch from 0.25 rad below to 0.3 rad above the reference
     /// (collective plus cyclic of the mu = 0 ... 0.35 trims) and modal amplitudes up to 1.5
@@ -212,11 +221,8 @@ mod tests {
     /// out, not the differencing.
     #[test]
     fn polynomial_residual_matches_the_exact_one_over_the_envelope() {
-        let case = Case::resolve("baseline").unwrap();
-        let blade = TrimProblem::new(&case, 0.35, 1.225, 8).unwrap().blade;
+        let (blade, fast) = baseline(0.35, 8);
         let n = blade.mode_count();
-        let basis = Mat::from_fn(blade.equilibrium.len(), n, |i, j| blade.modes.modes[j].shape[i]);
-        let fast = ModalResidual::new(&blade.beam, &blade.equilibrium, &basis);
         let amplitude = [0.66, 1.67, 0.084, 0.0093, 0.0099, 0.0026, 0.0021, 0.001];
         let mut seed = 12345u64;
         let mut uniform = || {
@@ -247,11 +253,8 @@ mod tests {
     /// The Jacobian of the polynomial agrees with central differences of its values.
     #[test]
     fn polynomial_jacobian_is_its_derivative() {
-        let case = Case::resolve("baseline").unwrap();
-        let blade = TrimProblem::new(&case, 0.0, 1.225, 4).unwrap().blade;
+        let (blade, fast) = baseline(0.0, 4);
         let n = blade.mode_count();
-        let basis = Mat::from_fn(blade.equilibrium.len(), n, |i, j| blade.modes.modes[j].shape[i]);
-        let fast = ModalResidual::new(&blade.beam, &blade.equilibrium, &basis);
         let eta = [0.3, -0.7, 0.04, 0.005];
         let pitch = blade.beam.collective + 0.1;
         let mut jac = Mat::zeros(n, n);
