@@ -44,6 +44,8 @@ fn bad_stability_input_fails_with_a_message() {
         (vec!["stability", "baseline", "--mu", "0.3:0.1:0.1"], "start <= stop"),
         (vec!["stability", "baseline", "--ct-sigma=-1"], "--ct-sigma -1"),
         (vec!["stability", "nope"], "nope"),
+        (vec!["stability", "baseline", "--inflow-states", "0,2s"], "`2s` is not a Pitt-Peters state"),
+        (vec!["stability", "baseline", "--inflow-states", "0", "--no-dynamic-inflow"], "cannot be used with"),
     ] {
         let out = flexrotor(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");

@@ -89,6 +89,29 @@ fn multiblade_result_is_the_isolated_blade_result_mapped_between_frames() {
     }
 }
 
+/// Leaving inflow states out (`InflowLinearization::keeping`, the diagnostic of
+/// docs/stability.md): keeping all three is the full analysis and keeping none the blades
+/// alone, bit for bit; in the axisymmetric hover the lateral and the longitudinal state alone
+/// give the same regressive lag decay (the disk has no preferred direction), and each
+/// differs from both the full and the blade-only result.
+#[test]
+fn inflow_states_left_out_are_held_at_zero() {
+    let (blade, inflow) = axisymmetric_hover();
+    let decay = |inflow: Option<InflowLinearization>| {
+        let result = RotorModel::new(blade.clone(), 4, inflow).unwrap().stability(&TIGHT).unwrap();
+        (result.regressive_lag_decay().unwrap(), result.floquet.exponents_resolved())
+    };
+    let (full, full_exponents) = decay(Some(inflow.clone()));
+    let (kept, kept_exponents) = decay(Some(inflow.clone().keeping([true; 3])));
+    assert_eq!((full, &full_exponents), (kept, &kept_exponents));
+    let (none, none_exponents) = decay(Some(inflow.clone().keeping([false; 3])));
+    assert_eq!((none, &none_exponents), (decay(None).0, &decay(None).1));
+    let (lateral, _) = decay(Some(inflow.clone().keeping([false, true, false])));
+    let (longitudinal, _) = decay(Some(inflow.keeping([false, false, true])));
+    assert!((lateral - longitudinal).abs() < 1e-9 * lateral, "lateral {lateral} vs longitudinal {longitudinal}");
+    assert!((lateral - full).abs() > 1e-3 * full && (lateral - none).abs() > 1e-3 * none, "lateral {lateral}, full {full}, none {none}");
+}
+
 fn blade_exponents(blade: &LinearizedBlade) -> Vec<c64> {
     let one_rev = FloquetOptions { max_steps: 1 << 16, ..TIGHT };
     blade_stability(blade, &one_rev).unwrap().0.exponents_resolved()

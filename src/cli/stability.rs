@@ -36,6 +36,11 @@ pub struct StabilityArgs {
     /// Leave the Pitt-Peters inflow states out (blades only).
     #[arg(long)]
     no_dynamic_inflow: bool,
+    /// Couple only these Pitt-Peters states, a list of `0`, `1s`, `1c` (uniform, lateral,
+    /// longitudinal); the others are held at zero. A diagnostic: which inflow harmonic a
+    /// result comes from.
+    #[arg(long, conflicts_with = "no_dynamic_inflow", value_parser = parse_inflow_states)]
+    inflow_states: Option<[bool; 3]>,
     /// Write one JSON document to stdout.
     #[arg(long)]
     json: bool,
@@ -54,6 +59,16 @@ struct Point {
     /// Why the point has no result.
     error: Option<String>,
     eigenvalues: Vec<EigenvalueEntry>,
+}
+
+/// Parses a list of Pitt-Peters states such as `0,1s` into `[lambda0, lambda1s, lambda1c]`.
+fn parse_inflow_states(text: &str) -> Result<[bool; 3], String> {
+    let mut keep = [false; 3];
+    for name in text.split(',').map(str::trim) {
+        let index = ["0", "1s", "1c"].iter().position(|&n| n == name).ok_or_else(|| format!("`{name}` is not a Pitt-Peters state: expected 0, 1s or 1c"))?;
+        keep[index] = true;
+    }
+    Ok(keep)
 }
 
 /// Parses `0.35`, `0,0.1,0.2` or `start:stop:step` (stop included within step/1000).
@@ -85,7 +100,7 @@ pub fn run(args: &StabilityArgs) -> CommandResult {
         return Err(format!("--ct-sigma {v}: must be positive").into());
     }
     let cases: Vec<Case> = args.cases.iter().map(|c| Case::resolve(c)).collect::<Result<_, _>>()?;
-    let options = RotorOptions { dynamic_inflow: !args.no_dynamic_inflow, ..RotorOptions::default() };
+    let options = RotorOptions { dynamic_inflow: !args.no_dynamic_inflow, inflow_states: args.inflow_states.unwrap_or([true; 3]), ..RotorOptions::default() };
     let jobs: Vec<(&Case, f64)> = cases.iter().flat_map(|c| mus.iter().map(move |&mu| (c, mu))).collect();
     eprintln!("trimming and analysing {} points ...", jobs.len());
     let points: Vec<Point> = jobs.par_iter().map(|&(case, mu)| point(case, mu, args, &options)).collect();

@@ -37,13 +37,17 @@ pub struct RotorOptions {
     pub samples: usize,
     /// Couple the 3-state Pitt-Peters inflow (otherwise the blades only).
     pub dynamic_inflow: bool,
+    /// Which of the Pitt-Peters states `[lambda0, lambda1s, lambda1c]` are coupled when
+    /// `dynamic_inflow` (all by default); the others are left out, as if held at zero. A
+    /// diagnostic: which inflow harmonic a result comes from (docs/stability.md).
+    pub inflow_states: [bool; 3],
     /// The monodromy integration.
     pub floquet: FloquetOptions,
 }
 
 impl Default for RotorOptions {
     fn default() -> Self {
-        Self { samples: 32, dynamic_inflow: true, floquet: FloquetOptions { segments: 1, initial_steps: 32, max_steps: 1 << 12, tolerance: 1e-6 } }
+        Self { samples: 32, dynamic_inflow: true, inflow_states: [true; 3], floquet: FloquetOptions { segments: 1, initial_steps: 32, max_steps: 1 << 12, tolerance: 1e-6 } }
     }
 }
 
@@ -101,7 +105,8 @@ pub fn analyse(problem: &TrimProblem, trim: &TrimSolution, options: &RotorOption
             crate::response::blade::InflowField::Drees(d) => d.free,
             crate::response::blade::InflowField::Uniform(l) => l - trim.induced_inflow,
         };
-        Some(InflowLinearization::new(&PittPetersInput { ct, c_roll: 0.0, c_pitch: 0.0, mu: trim.operating.mu, lambda_free })?)
+        let linearization = InflowLinearization::new(&PittPetersInput { ct, c_roll: 0.0, c_pitch: 0.0, mu: trim.operating.mu, lambda_free })?;
+        Some(linearization.keeping(options.inflow_states)).filter(|l| !l.states.is_empty())
     } else {
         None
     };
@@ -111,8 +116,11 @@ pub fn analyse(problem: &TrimProblem, trim: &TrimSolution, options: &RotorOption
 /// The linearized Pitt-Peters equations about a steady inflow.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InflowLinearization {
-    /// `d(d lambda/d psi) / d lambda`, the forcing held fixed.
+    /// `d(d lambda/d psi) / d lambda`, the forcing held fixed (all three states).
     pub jacobian: [[f64; 3]; 3],
+    /// The states coupled to the blades, increasing indices into `[lambda0, lambda1s,
+    /// lambda1c]` (all three unless [`Self::keeping`] left some out).
+    pub states: Vec<usize>,
 }
 
 impl InflowLinearization {
@@ -134,7 +142,14 @@ impl InflowLinearization {
                 jacobian[i][j] = d[i] / (2.0 * h);
             }
         }
-        Ok(Self { jacobian })
+        Ok(Self { jacobian, states: vec![0, 1, 2] })
+    }
+
+    /// The same inflow with only the states marked in `keep` (`[lambda0, lambda1s, lambda1c]`);
+    /// the others are held at zero.
+    pub fn keeping(mut self, keep: [bool; 3]) -> Self {
+        self.states.retain(|&i| keep[i]);
+        self
     }
 }
 
@@ -164,7 +179,7 @@ impl RotorModel {
 
     /// Number of states `2 N modes (+ 3)`.
     pub fn states(&self) -> usize {
-        2 * self.mbc.blades() * self.blade.dofs() + if self.inflow.is_some() { 3 } else { 0 }
+        2 * self.mbc.blades() * self.blade.dofs() + self.inflow.as_ref().map_or(0, |i| i.states.len())
     }
 
     /// The fixed-frame period (rad of azimuth).
@@ -192,28 +207,30 @@ impl RotorModel {
             }
         }
         let Some(inflow) = &self.inflow else { return };
+        let states = &inflow.states;
         // Rotating-frame couplings: inflow forcing of each blade and each blade's loads.
         let norm = self.blade.density * std::f64::consts::PI * self.blade.radius.powi(2) * (self.blade.omega * self.blade.radius).powi(2);
-        let mut forcing = Mat::<f64>::zeros(nb, 3);
-        let (mut load_disp, mut load_rate) = (Mat::<f64>::zeros(3, nb), Mat::<f64>::zeros(3, nb));
-        let mut load_inflow = Mat::<f64>::zeros(3, 3);
+        let mut forcing = Mat::<f64>::zeros(nb, states.len());
+        let (mut load_disp, mut load_rate) = (Mat::<f64>::zeros(states.len(), nb), Mat::<f64>::zeros(states.len(), nb));
+        let mut load_inflow = Mat::<f64>::zeros(states.len(), states.len());
         for (m, b) in matrices.iter().enumerate() {
             let (sin, cos) = azimuth(m).sin_cos();
             let shape = [[1.0, 0.0, 0.0], [0.0, sin, cos]];
             let weights = [[1.0, 0.0], [0.0, sin], [0.0, cos]];
             for i in 0..n {
-                for s in 0..3 {
-                    forcing[(m * n + i, s)] = b.inflow[(i, 0)] * shape[0][s] + b.inflow[(i, 1)] * shape[1][s];
+                for (k, &s) in states.iter().enumerate() {
+                    forcing[(m * n + i, k)] = b.inflow[(i, 0)] * shape[0][s] + b.inflow[(i, 1)] * shape[1][s];
                 }
             }
-            for (row, w) in weights.iter().enumerate() {
+            for (row, &r) in states.iter().enumerate() {
+                let w = weights[r];
                 for j in 0..n {
                     load_disp[(row, m * n + j)] = (w[0] * b.loads[(0, j)] + w[1] * b.loads[(1, j)]) / norm;
                     load_rate[(row, m * n + j)] = (w[0] * b.loads[(0, n + j)] + w[1] * b.loads[(1, n + j)]) / norm;
                 }
-                for s in 0..3 {
+                for (k, &s) in states.iter().enumerate() {
                     let per_state = |r: usize| b.loads[(r, 2 * n)] * shape[0][s] + b.loads[(r, 2 * n + 1)] * shape[1][s];
-                    load_inflow[(row, s)] += (w[0] * per_state(0) + w[1] * per_state(1)) / norm;
+                    load_inflow[(row, k)] += (w[0] * per_state(0) + w[1] * per_state(1)) / norm;
                 }
             }
         }
@@ -222,19 +239,19 @@ impl RotorModel {
         let inverse = self.mbc.expand_inverse(&self.mbc.to_fixed(psi), n);
         let blade_forcing = &self.mass_inverse * (&inverse * &forcing);
         let (inflow_disp, inflow_rate) = (&load_disp * &t0 + &load_rate * &t1, &load_rate * &t0);
-        for i in 0..3 {
-            let apparent = APPARENT_MASS[i];
+        for (row, &r) in states.iter().enumerate() {
+            let apparent = APPARENT_MASS[r];
             for j in 0..nb {
-                a[(2 * nb + i, j)] = inflow_disp[(i, j)] / apparent;
-                a[(2 * nb + i, nb + j)] = inflow_rate[(i, j)] / apparent;
+                a[(2 * nb + row, j)] = inflow_disp[(row, j)] / apparent;
+                a[(2 * nb + row, nb + j)] = inflow_rate[(row, j)] / apparent;
             }
-            for j in 0..3 {
-                a[(2 * nb + i, 2 * nb + j)] = inflow.jacobian[i][j] + load_inflow[(i, j)] / apparent;
+            for (k, &s) in states.iter().enumerate() {
+                a[(2 * nb + row, 2 * nb + k)] = inflow.jacobian[r][s] + load_inflow[(row, k)] / apparent;
             }
         }
         for i in 0..nb {
-            for j in 0..3 {
-                a[(nb + i, 2 * nb + j)] = blade_forcing[(i, j)];
+            for k in 0..states.len() {
+                a[(nb + i, 2 * nb + k)] = blade_forcing[(i, k)];
             }
         }
     }
@@ -305,7 +322,7 @@ impl RotorModel {
             mbc: &self.mbc,
             modes: &self.blade.modes.modes,
             omega,
-            inflow_weights: if self.inflow.is_some() { APPARENT_MASS.iter().map(|m| self.blade.density * std::f64::consts::PI * radius.powi(5) * m).collect() } else { Vec::new() },
+            inflow_weights: self.inflow.as_ref().map_or(Vec::new(), |i| i.states.iter().map(|&s| self.blade.density * std::f64::consts::PI * radius.powi(5) * APPARENT_MASS[s]).collect()),
         };
         let kept: Vec<(usize, c64)> = analysis.exponents_resolved().into_iter().enumerate().filter(|(_, eta)| eta.im >= -1e-9).collect();
         let vectors: Vec<Vec<c64>> = kept.iter().map(|(j, _)| (0..self.states()).map(|i| analysis.eigenvectors[(i, *j)]).collect()).collect();

@@ -79,9 +79,9 @@ pub struct Data {
     pub settings: Settings,
     /// The points, each (blade, mu) once.
     pub points: Vec<TrimPoint>,
-    /// The nonlinear time-domain check of the baseline's regressive lag decay at mu = 0.35
-    /// (8 modes whatever the settings), or why it failed.
-    pub marched_lag: Result<stability::MarchedDecay, String>,
+    /// The nonlinear time-domain check of the regressive lag decay at mu = 0.35 (8 modes
+    /// whatever the settings) of each of [`stability::MARCHED_BLADES`], or why it failed.
+    pub marched_lag: Vec<(&'static str, Result<stability::MarchedDecay, String>)>,
 }
 
 impl Data {
@@ -112,7 +112,7 @@ pub fn compute(settings: &Settings) -> Data {
     }
     let (points, marched_lag) = rayon::join(
         || jobs.into_par_iter().map(|(blade, mu, lag)| trim_point(settings, blade, mu, lag)).collect(),
-        || stability::marched_regressive_lag_decay("baseline", 0.35, &stability::MARCH_AMPLITUDES),
+        || stability::MARCHED_BLADES.par_iter().map(|&blade| (blade, stability::marched_regressive_lag_decay(blade, 0.35, &stability::MARCH_AMPLITUDES))).collect(),
     );
     Data { settings: settings.clone(), points, marched_lag }
 }

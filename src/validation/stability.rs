@@ -135,6 +135,10 @@ fn slope(x: &[f64], y: &[f64]) -> f64 {
 /// decade apart, so that agreement shows the perturbation is in the linear range.
 pub const MARCH_AMPLITUDES: [f64; 2] = [1e-3, 1e-2];
 
+/// The blades of the nonlinear time-domain check: the baseline, and symmetric A, whose trend
+/// differs from the paper's (the march shows that the difference is not the linearization's).
+pub const MARCHED_BLADES: [&str; 2] = ["baseline", "symmetric_a"];
+
 /// The lag stability section as Markdown, from the computed points.
 pub(super) fn markdown(data: &Data) -> String {
     let mu = &data.settings.lag_mu;
@@ -198,34 +202,36 @@ pub(super) fn markdown(data: &Data) -> String {
     if !failures.is_empty() {
         out += "\nA missing point is a trim that did not converge (section 3).\n";
     }
-    match &data.marched_lag {
-        Ok(check) => marched_markdown(&mut out, check),
-        Err(e) => {
-            let _ = writeln!(out, "\nNonlinear time-domain check (issue 6): failed: {e}");
+    out += "\nNonlinear time-domain check (issue 6): the marching rotor (`sim`, quasi-steady, Pitt-Peters, 5 deg \
+            step) from the mu = 0.35 trim, perturbed by a regressive lag pattern at the Floquet frequency minus the \
+            unperturbed run (docs/stability.md says how, and why the two differ):\n\n";
+    for (blade, check) in &data.marched_lag {
+        match check {
+            Ok(check) => marched_markdown(&mut out, blade, check),
+            Err(e) => {
+                let _ = writeln!(out, "- {blade}: failed: {e}");
+            }
         }
     }
     out += "\nSymmetric A: the paper finds its lag damping above the baseline's in hover and below it at \
             high speed; ours is above everywhere, its advantage shrinking with speed. The difference from the \
-            baseline is all the pitch-flap coupling K45 (without it A is within 2% of the baseline; without the \
-            extension-lag shear K12 nothing changes), its sign is the paper's (1.6 deg nose-up tip twist in \
-            hover), and without dynamic inflow the advantage falls to +7% at mu = 0.35; the ingredient behind the \
-            paper's crossover is not identified (docs/stability.md, \"Symmetric A: what we found\").\n\n";
+            baseline is all the pitch-flap coupling K45 (pitch up with flap up, the paper's sign). It lowers the \
+            aeroelastic flap frequency to just below the lag frequency, and the lag mode borrows the flap mode's \
+            damping. In forward flight the softened flap mode degrades, and A's advantage falls to +7% at mu = 0.35 \
+            without dynamic inflow. With inflow the lateral state keeps the flap mode up, and the advantage stays at \
+            +30%. With 25% more K45 and no inflow, the model shows the paper's crossover. Which element of the 1993 \
+            analysis tips the balance is not known: docs/stability.md, \"Symmetric A: why it stays above the \
+            baseline\", and docs/symmetric_a_study.md.\n\n";
     out
 }
 
-/// The nonlinear time-domain check's sentence, appended to `out`.
-fn marched_markdown(out: &mut String, check: &MarchedDecay) {
-    let _ = write!(
-        out,
-        "\nNonlinear time-domain check (issue 6): the marching rotor (`sim`, quasi-steady, Pitt-Peters, 5 deg step) \
-         of the baseline from its mu = 0.35 trim, perturbed by a regressive lag pattern at the Floquet frequency \
-         ({:.4}/rev rotating) minus the unperturbed run, decays at",
-        check.rotating_frequency
-    );
+/// The nonlinear time-domain check's line for `blade`, appended to `out`.
+fn marched_markdown(out: &mut String, blade: &str, check: &MarchedDecay) {
+    let _ = write!(out, "- {blade} (pattern at {:.4}/rev rotating): decays at", check.rotating_frequency);
     for (a, m) in MARCH_AMPLITUDES.iter().zip(&check.marched) {
         let _ = write!(out, " {:.4} 1/s (amplitude {a:.0e}, {:+.2}%),", -m, 100.0 * (m / check.floquet - 1.0));
     }
-    let _ = writeln!(out, " against the Floquet {:.4} 1/s (docs/stability.md says why they differ).", -check.floquet);
+    let _ = writeln!(out, " against the Floquet {:.4} 1/s.", -check.floquet);
 }
 
 fn yes_no(ok: bool) -> &'static str {
