@@ -8,7 +8,8 @@ Writes docs/symmetric_a_study.md (or the file given) from `flexrotor` runs alone
   - the regressive lag decay rate (`flexrotor stability --json`) of each, with and without the
     Pitt-Peters inflow, and with one inflow state at a time (`--inflow-states`);
   - the first flap mode's frequency and decay, and the hover tip twist (`flexrotor trim --json`);
-  - the baseline and A with other hub lengths (the paper's is not legible) and mode counts.
+  - the baseline and A with other hub lengths (the paper's is not legible), mode counts and
+    the incompressible airfoil (`[rotor] compressibility = false`).
 
 Nothing here is tuned: the scaled couplings are a sensitivity study; the cases keep their values.
 
@@ -56,6 +57,11 @@ def matrix_case(directory, name, section, base_text, scale_k12=1.0, scale_k45=1.
 def hub_case(directory, name, base_text, hub_over_r):
     radius = float(re.search(r"^radius = ([0-9.e+-]+)", base_text, flags=re.M).group(1))
     text = re.sub(r"^hub_length = .*$", f"hub_length = {hub_over_r * radius!r}", base_text, flags=re.M)
+    return write_case(directory, name, text)
+
+
+def incompressible_case(directory, name, base_text):
+    text = re.sub(r"^(root_cutout = .*)$", r"\1\ncompressibility = false", base_text, count=1, flags=re.M)
     return write_case(directory, name, text)
 
 
@@ -130,6 +136,10 @@ def main():
         single = {states: stability(fr, paths[:2], "--inflow-states", states) for states in INFLOW_STATES}
         hub_points = stability(fr, [p for _, _, p in hubs])
         by_modes = {m: stability(fr, paths[:2], "--modes", str(m)) for m in MODE_COUNTS}
+        incompressible = [("baseline", "baseline_incompressible", incompressible_case(tmp, "baseline_incompressible", base_text)),
+                          ("symmetric A", "symmetric_a_incompressible", incompressible_case(tmp, "symmetric_a_incompressible", a_text))]
+        incompressible_points = {inflow: stability(fr, [p for _, _, p in incompressible], *extra)
+                                 for inflow, extra in (("Pitt-Peters", ()), ("none", ("--no-dynamic-inflow",)))}
         twist = {name: hover_tip_twist(fr, path) for _, name, path in coupling}
         lag_frequency = {name: run(fr, "modes", path, "--json") for _, name, path in hubs}
 
@@ -166,6 +176,13 @@ def main():
         lag = next(m for m in lag_frequency[name]["modes"] if m["label"] == "lag" and m["index"] == 1)
         rows.append([label, f"{lag['per_rev']:.3f}", *[decay(hub_points, name, m) for m in MU]])
     out.append(table(["blade", "lag 1 (per rev, no aero)", *mu_head], rows))
+    out.append("\n## Compressibility (`[rotor] compressibility = false`: the airfoil at Mach 0)\n\n")
+    rows = []
+    for (label, name, _), (_, incompressible_name, _) in zip(coupling[:2], incompressible):
+        for inflow, points in (("Pitt-Peters", with_inflow), ("none", without)):
+            rows.append([label, inflow, "Prandtl-Glauert", *[decay(points, name, m) for m in MU]])
+            rows.append([label, inflow, "none", *[decay(incompressible_points[inflow], incompressible_name, m) for m in MU]])
+    out.append(table(["blade", "inflow", "compressibility", *mu_head], rows))
     out.append("\n## Number of blade modes (the paper's 8 above)\n\n")
     rows = [[label, str(m), *[decay(by_modes[m], name, mu) for mu in MU]] for label, name, _ in coupling[:2] for m in MODE_COUNTS]
     out.append(table(["blade", "modes", *mu_head], rows))

@@ -51,6 +51,14 @@ fn prandtl_glauert_scaling_and_cap() {
     }
     // Above the cap (0.95) the factor is frozen.
     assert!((slope(0.99) - 5.73 / (1.0 - 0.95_f64 * 0.95).sqrt()).abs() < 1e-10);
+    // The compressibility switch off: the incompressible slope at every Mach number.
+    let mut incompressible = p.clone();
+    incompressible.options.compressibility = false;
+    for mach in [0.3, 0.8, 0.99] {
+        let u = SectionInput { ut: mach * p.speed_of_sound, theta: 0.02, r: 0.5, ..Default::default() };
+        let loads = quasi_steady_loads(&incompressible, &u);
+        assert!((loads.lift / q_chord(&p, &u) / 0.02 - 5.73).abs() < 1e-10 && (loads.mach - mach).abs() < 1e-15);
+    }
 }
 
 #[test]

@@ -126,3 +126,13 @@ fn rotor_cases_carry_the_papers_vehicle() {
     let err = error_of(&text);
     assert!(err.contains("vehicle.weight") && err.contains("-1"), "{err}");
 }
+
+#[test]
+fn compressibility_is_on_unless_the_rotor_turns_it_off() {
+    let case = Case::resolve("baseline").unwrap();
+    assert!(case.rotor.as_ref().unwrap().compressibility);
+    let text = Case::resolve("baseline").unwrap().source_text().unwrap().replace("root_cutout = 0.10", "root_cutout = 0.10\ncompressibility = false");
+    assert!(!Case::from_toml(&text, "incompressible.toml").unwrap().rotor.unwrap().compressibility);
+    let err = error_of(&text.replace("compressibility = false", "compressibility = 0"));
+    assert!(err.contains("compressibility"), "{err}");
+}

@@ -44,11 +44,15 @@ pub struct StripOptions {
     pub root_cutout: f64,
     /// Tip-loss model.
     pub tip_loss: TipLoss,
+    /// Compressibility: the airfoil is evaluated at the section's Mach number (Prandtl-Glauert
+    /// on a polynomial airfoil's lift slope, the Mach column of a table). Off: at Mach 0, the
+    /// incompressible airfoil (a sensitivity switch; the reported Mach number is unchanged).
+    pub compressibility: bool,
 }
 
 impl Default for StripOptions {
     fn default() -> Self {
-        Self { noncirculatory: true, yawed_flow: false, root_cutout: 0.0, tip_loss: TipLoss::None }
+        Self { noncirculatory: true, yawed_flow: false, root_cutout: 0.0, tip_loss: TipLoss::None, compressibility: true }
     }
 }
 
@@ -195,7 +199,7 @@ fn circulatory(p: &SectionParameters, u: &SectionInput, b: f64, a: f64, (sin_t, 
     let collocation = if u.ut >= 0.0 { b * (0.5 - a) } else { -b * (0.5 + a) };
     let alpha = wrap_angle(u.theta - (u.up - collocation * u.theta_dot).atan2(u.ut));
     let mach = speed / p.speed_of_sound;
-    let coef = p.airfoil.coefficients(alpha, mach, p.mach_cap);
+    let coef = p.airfoil.coefficients(alpha, if p.options.compressibility { mach } else { 0.0 }, p.mach_cap);
     let q_chord = 0.5 * p.air_density * speed_sq * p.chord;
     let lift = q_chord * coef.cl * tip_loss(p.options.tip_loss, u);
     let (drag, drag_force) = drag_force(p, u, coef.cd, speed);

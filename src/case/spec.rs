@@ -43,6 +43,14 @@ pub struct RotorSpec {
     pub root_cutout: f64,
     /// Airfoil polynomial coefficients.
     pub airfoil: PolynomialAirfoil,
+    /// Prandtl-Glauert compressibility in the quasi-steady strip theory (the default); `false`
+    /// evaluates the airfoil at Mach 0, a sensitivity switch (docs/aero.md).
+    #[serde(default = "compressible")]
+    pub compressibility: bool,
+}
+
+fn compressible() -> bool {
+    true
 }
 
 impl RotorSpec {

@@ -173,6 +173,7 @@ impl TrimProblem {
         let mut aero = SectionParameters::new(rotor.chord, Airfoil::Polynomial(rotor.airfoil)).map_err(|e| bad(e.to_string()))?;
         aero.air_density = density;
         aero.options.root_cutout = rotor.root_cutout;
+        aero.options.compressibility = rotor.compressibility;
         let unsteady = LbParameters::new(rotor.chord, aero.speed_of_sound, rotor.airfoil.c1).map_err(|e| bad(e.to_string()))?;
         let blade = ModalBlade::new(beam, modes, aero)?;
         Ok(Self { blade, vehicle, blades: rotor.blades, solidity, flight, fet: FetOptions::default(), aero: AeroModel::QuasiSteady, unsteady })

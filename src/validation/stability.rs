@@ -218,7 +218,7 @@ pub(super) fn markdown(data: &Data) -> String {
             baseline is all the pitch-flap coupling K45 (pitch up with flap up, the paper's sign). It lowers the \
             aeroelastic flap frequency to just below the lag frequency, and the lag mode borrows the flap mode's \
             damping. In forward flight the softened flap mode degrades, and A's advantage falls to +7% at mu = 0.35 \
-            without dynamic inflow. With inflow the lateral state keeps the flap mode up, and the advantage stays at \
+            without dynamic inflow (+38% with the incompressible airfoil: compressibility does most of the fall). With inflow the lateral state keeps the flap mode up, and the advantage stays at \
             +30%. With 25% more K45 and no inflow, the model shows the paper's crossover. Which element of the 1993 \
             analysis tips the balance is not known: docs/stability.md, \"Symmetric A: why it stays above the \
             baseline\", and docs/symmetric_a_study.md.\n\n";
