@@ -139,19 +139,25 @@ fn gauss_legendre_integrates_polynomials_exactly() {
 }
 
 /// A system with no periodic solution reachable by Newton (undamped resonance) fails with the
-/// residual history, not a panic.
+/// residual history, not a panic; the message shows a long history's first and last norms.
 #[test]
 fn failure_reports_the_residual_history() {
     let o = Oscillator::new(1.0, 0.0, 0.0, 0.0);
-    let err = solve_periodic(&o, &FetOptions { max_iterations: 5, ..FetOptions::default() }, None).unwrap_err();
-    match err {
-        ResponseError::NotConverged { iterations, ref history } => {
-            assert_eq!(iterations, 5);
-            assert_eq!(history.len(), 5);
-            assert!(err.to_string().contains("residual norm per iteration"));
+    for max_iterations in [5, 50] {
+        let err = solve_periodic(&o, &FetOptions { max_iterations, ..FetOptions::default() }, None).unwrap_err();
+        match err {
+            ResponseError::NotConverged { iterations, ref history } => {
+                assert_eq!((iterations, history.len()), (max_iterations, max_iterations));
+                let message = err.to_string();
+                assert!(message.contains("residual norm per iteration"));
+                let list = message.split("iteration: ").nth(1).and_then(|t| t.split(';').next()).unwrap();
+                let shown = list.split(", ").filter(|t| t.parse::<f64>().is_ok()).count();
+                let (expected, elided) = if max_iterations > 8 { (6, true) } else { (5, false) };
+                assert_eq!((shown, list.contains("(44 more)")), (expected, elided), "{message}");
+            }
+            ResponseError::Singular(_) => {}
+            other => panic!("unexpected {other}"),
         }
-        ResponseError::Singular(_) => {}
-        other => panic!("unexpected {other}"),
     }
 }
 

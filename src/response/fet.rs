@@ -90,8 +90,15 @@ pub enum ResponseError {
     Settings { elements: usize, order: usize },
 }
 
+/// The residual norms of a failed solve for its message: all of up to 8, else the first and
+/// the last 3 around the count left out (the error keeps every one).
 fn format_history(history: &[f64]) -> String {
-    history.iter().map(|r| format!("{r:.3e}")).collect::<Vec<_>>().join(", ")
+    let norms = |h: &[f64]| h.iter().map(|r| format!("{r:.3e}")).collect::<Vec<_>>().join(", ");
+    if history.len() <= 8 {
+        return norms(history);
+    }
+    let (first, last) = (&history[..3], &history[history.len() - 3..]);
+    format!("{}, ... ({} more), {}", norms(first), history.len() - 6, norms(last))
 }
 
 /// A periodic solution: nodal values of each degree of freedom over one period.
