@@ -4,8 +4,10 @@
 use flexrotor::beam::BeamModel;
 use flexrotor::beam::assembly::free_dofs;
 use flexrotor::case::{BUILTIN_CASES, Case};
+use flexrotor::sim::{Rotor, SimOptions};
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::error::{MAX_ADVANCE_RATIO, MAX_THRUST_OVER_SOLIDITY};
+use flexrotor::trim::solver::NewtonOptions;
 
 fn baseline() -> &'static str {
     BUILTIN_CASES.iter().find(|c| c.name == "baseline").unwrap().text
@@ -80,10 +82,16 @@ fn advance_ratios_and_blade_loadings_where_no_trim_exists_are_refused() {
         assert!(e.contains(&format!("C_T/sigma = {ct_sigma} must lie in (0, {MAX_THRUST_OVER_SOLIDITY}]")), "{e}");
     }
     problem.set_thrust_over_solidity(MAX_THRUST_OVER_SOLIDITY).unwrap();
-    // The case's own weight is checked as well: five times the paper's helicopter.
-    let heavy = BUILTIN_CASES[0].text.replacen("weight = 25799.7", "weight = 128998.5", 1);
-    let e = TrimProblem::new(&Case::from_toml(&heavy, "heavy.toml").unwrap(), 0.2, 1.225, 8).err().expect("accepted").to_string();
-    assert!(e.contains("the [vehicle] weight: C_T/sigma = 0.3"), "{e}");
+    // The case's own weight is checked when it is trimmed: five times the paper's helicopter.
+    // It does not stop the blade being built (the marching rotor flies whatever controls it is
+    // given) or a trim at another blade loading.
+    let heavy = Case::from_toml(&BUILTIN_CASES[0].text.replacen("weight = 25799.7", "weight = 128998.5", 1), "heavy.toml").unwrap();
+    let mut problem = TrimProblem::new(&heavy, 0.2, 1.225, 8).unwrap();
+    let e = problem.solve(&NewtonOptions::tools()).err().expect("accepted").to_string();
+    assert!(e.contains("baseline: cannot trim: the [vehicle] weight: C_T/sigma = 0.3"), "{e}");
+    problem.set_thrust_over_solidity(0.07).unwrap();
+    assert!(problem.solve(&NewtonOptions::tools()).is_ok());
+    assert!(Rotor::new(&heavy, &SimOptions::default()).is_ok());
     for density in [0.0, f64::NAN] {
         let e = TrimProblem::new(&case, 0.2, density, 8).err().expect("accepted").to_string();
         assert!(e.contains("air density"), "{e}");

@@ -32,7 +32,7 @@ use crate::response::fet::{FetOptions, NewtonMatrix, PeriodicResponse, solve_per
 use crate::response::unsteady::leishman_beddoes_correction;
 
 pub use super::error::{TrimCondition, TrimError};
-use super::error::check_flight_range;
+use super::error::{check_advance_ratio, check_flight_range};
 use super::solver::{Iterate, NewtonError, NewtonOptions, Solution, solve_from};
 use super::vehicle::{Equilibrium, FlightCondition, TrimControls, Vehicle};
 
@@ -131,6 +131,8 @@ pub struct TrimSolution {
 
 /// A rotor ready to trim: the modal blade of a case and its vehicle.
 pub struct TrimProblem {
+    /// The case's name, for messages.
+    pub case: String,
     /// The blade reduced to its modes.
     pub blade: ModalBlade,
     /// The helicopter.
@@ -168,7 +170,7 @@ impl TrimProblem {
         let flight = FlightCondition { airspeed: mu * tip_speed, density, omega: beam.omega };
         let solidity = rotor.solidity(beam.radius);
         let ct = vehicle.weight / (density * std::f64::consts::PI * beam.radius.powi(2) * tip_speed * tip_speed);
-        check_flight_range(mu, ct / solidity, "the [vehicle] weight").map_err(bad)?;
+        check_advance_ratio(mu).map_err(bad)?;
         beam.collective = collective_guess(ct, solidity, rotor.airfoil.c1);
         let mut aero = SectionParameters::new(rotor.chord, Airfoil::Polynomial(rotor.airfoil)).map_err(|e| bad(e.to_string()))?;
         aero.air_density = density;
@@ -176,7 +178,7 @@ impl TrimProblem {
         aero.options.compressibility = rotor.compressibility;
         let unsteady = LbParameters::new(rotor.chord, aero.speed_of_sound, rotor.airfoil.c1).map_err(|e| bad(e.to_string()))?;
         let blade = ModalBlade::new(beam, modes, aero)?;
-        Ok(Self { blade, vehicle, blades: rotor.blades, solidity, flight, fet: FetOptions::default(), aero: AeroModel::QuasiSteady, unsteady })
+        Ok(Self { case: case.name.clone(), blade, vehicle, blades: rotor.blades, solidity, flight, fet: FetOptions::default(), aero: AeroModel::QuasiSteady, unsteady })
     }
 
     /// Sets the weight so that the thrust coefficient over solidity at the trim is about
@@ -246,6 +248,8 @@ impl TrimProblem {
     /// Solves the free-flight propulsive trim from `start` (the seven unknowns of
     /// [`EQUATIONS`]' order: theta_75, theta_1c, theta_1s, theta_tail, alpha_s, phi_s, lambda_i).
     pub fn solve_from(&self, start: &[f64], options: &NewtonOptions) -> Result<TrimSolution, TrimError> {
+        let loading = self.vehicle.weight / self.thrust_scale() / self.solidity;
+        check_flight_range(self.advance_ratio(), loading, "the [vehicle] weight").map_err(|reason| TrimError::Case { case: self.case.clone(), reason })?;
         let residuals = |x: &[f64], op: &Operating, _: &ModalBlade, _: &PeriodicResponse, hub: &HubLoads| {
             let controls = TrimControls::from_array([x[0], x[1], x[2], x[3], x[4], x[5]]);
             let mut r = self.vehicle.equilibrium(&controls, &self.flight, hub).scaled(self.vehicle.weight, self.blade.beam.radius).to_vec();

@@ -48,14 +48,20 @@ pub enum TrimError {
     Evaluation(String),
 }
 
-/// Checks the advance ratio and the blade loading against [`MAX_ADVANCE_RATIO`] and
-/// [`MAX_THRUST_OVER_SOLIDITY`]; the error names `what` set the loading.
-pub fn check_flight_range(mu: f64, ct_over_sigma: f64, what: &str) -> Result<(), String> {
+/// Checks the advance ratio against [`MAX_ADVANCE_RATIO`].
+pub fn check_advance_ratio(mu: f64) -> Result<(), String> {
     if !(0.0..=MAX_ADVANCE_RATIO).contains(&mu) {
         return Err(format!(
             "advance ratio {mu} must lie in [0, {MAX_ADVANCE_RATIO}]: beyond it reverse flow covers most of the retreating blade and the quasi-steady aerodynamics does not hold"
         ));
     }
+    Ok(())
+}
+
+/// Checks the advance ratio and the blade loading against [`MAX_ADVANCE_RATIO`] and
+/// [`MAX_THRUST_OVER_SOLIDITY`]; the error names `what` set the loading.
+pub fn check_flight_range(mu: f64, ct_over_sigma: f64, what: &str) -> Result<(), String> {
+    check_advance_ratio(mu)?;
     if !(ct_over_sigma > 0.0 && ct_over_sigma <= MAX_THRUST_OVER_SOLIDITY) {
         let why = if ct_over_sigma > MAX_THRUST_OVER_SOLIDITY {
             format!("the mean lift coefficient 6 C_T/sigma = {:.2} is beyond the stall of a helicopter airfoil (about 1.2)", 6.0 * ct_over_sigma)
