@@ -12,6 +12,7 @@ mod trim;
 use rayon::prelude::*;
 
 use crate::case::Case;
+use crate::sim::AeroModel;
 use crate::stability::rotor::RotorOptions;
 use crate::trim::coupled::{TrimProblem, TrimSolution};
 use crate::trim::solver::NewtonOptions;
@@ -79,9 +80,9 @@ pub struct Data {
     pub settings: Settings,
     /// The points, each (blade, mu) once.
     pub points: Vec<TrimPoint>,
-    /// The nonlinear time-domain check of the regressive lag decay at mu = 0.35 (8 modes
-    /// whatever the settings) of each of [`stability::MARCHED_BLADES`], or why it failed.
-    pub marched_lag: Vec<(&'static str, Result<stability::MarchedDecay, String>)>,
+    /// The nonlinear time-domain check of the regressive lag decay (8 modes whatever the
+    /// settings) of each of [`stability::MARCHED_RUNS`], or why it failed.
+    pub marched_lag: Vec<(&'static str, f64, Result<stability::MarchedDecay, String>)>,
 }
 
 impl Data {
@@ -112,7 +113,7 @@ pub fn compute(settings: &Settings) -> Data {
     }
     let (points, marched_lag) = rayon::join(
         || jobs.into_par_iter().map(|(blade, mu, lag)| trim_point(settings, blade, mu, lag)).collect(),
-        || stability::MARCHED_BLADES.par_iter().map(|&blade| (blade, stability::marched_regressive_lag_decay(blade, 0.35, &stability::MARCH_AMPLITUDES))).collect(),
+        || stability::MARCHED_RUNS.par_iter().map(|&(blade, mu)| (blade, mu, stability::marched_regressive_lag_decay(blade, mu, &stability::MARCH_AMPLITUDES, AeroModel::QuasiSteady))).collect(),
     );
     Data { settings: settings.clone(), points, marched_lag }
 }

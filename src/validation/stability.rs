@@ -9,9 +9,10 @@ use std::fmt::Write;
 use super::Data;
 use crate::beam::ModeLabel;
 use crate::case::Case;
-use crate::sim::{Rotor, SimOptions};
+use crate::response::unsteady;
+use crate::sim::{AeroModel, Rotor, SimOptions};
 use crate::stability::rotor::{self, RotorOptions};
-use crate::trim::coupled::{TrimProblem, TrimSolution};
+use crate::trim::coupled::{self, TrimProblem, TrimSolution};
 use crate::trim::solver::NewtonOptions;
 
 /// The blades and the blade each is compared with (the antisymmetric blade against the
@@ -62,24 +63,37 @@ pub struct MarchedDecay {
 
 /// Trims `name` at `mu` (sea level, 8 modes), finds the Floquet regressive lag exponent
 /// ([`rotor::analyse`], default options), and marches the nonlinear rotor ([`Rotor`],
-/// quasi-steady aerodynamics, Pitt-Peters inflow, default step) from the trim: after
-/// [`SETTLE_REVOLUTIONS`], a copy is perturbed by the regressive lag pattern `zeta_m = a
-/// cos(nu Omega t + phi_m)` in the first lag mode of every blade (phi_m its azimuth, nu the
-/// Floquet rotating frequency, a each of `amplitudes`, unit-mass modal coordinate), and both are
-/// marched [`MARCHED_REVOLUTIONS`]. The difference of the two runs is the perturbation; its
-/// regressive lag multiblade coordinate `(zeta_1c, zeta_1s) = (2/N) sum_m zeta_m (cos psi_m,
-/// sin psi_m)` is sampled every quarter revolution (the four-bladed rotor's fixed-frame period,
-/// so that the periodic part of the Floquet mode is the same at each sample) and the decay rate
-/// is the least-squares slope of `ln |(zeta_1c, zeta_1s)|` after [`SKIPPED_REVOLUTIONS`].
-pub fn marched_regressive_lag_decay(name: &str, mu: f64, amplitudes: &[f64]) -> Result<MarchedDecay, String> {
+/// Pitt-Peters inflow) from the trim: after [`SETTLE_REVOLUTIONS`], a copy is perturbed by the
+/// regressive lag pattern `zeta_m = a cos(nu Omega t + phi_m)` in the first lag mode of every
+/// blade (phi_m its azimuth, nu the Floquet rotating frequency, a each of `amplitudes`,
+/// unit-mass modal coordinate), and both are marched [`MARCHED_REVOLUTIONS`]. The difference of
+/// the two runs is the perturbation; its regressive lag multiblade coordinate `(zeta_1c,
+/// zeta_1s) = (2/N) sum_m zeta_m (cos psi_m, sin psi_m)` is sampled every quarter revolution (the
+/// four-bladed rotor's fixed-frame period, so that the periodic part of the Floquet mode is the
+/// same at each sample) and the decay rate is the least-squares slope of `ln |(zeta_1c,
+/// zeta_1s)|` after [`SKIPPED_REVOLUTIONS`].
+///
+/// `aero` is the march's: quasi-steady (the Floquet analysis' own aerodynamics, default step),
+/// or Leishman-Beddoes states marched from the Leishman-Beddoes trim at the delta airloads' 2.5
+/// deg step, beside the quasi-steady Floquet result (the paper's stability aerodynamics).
+pub fn marched_regressive_lag_decay(name: &str, mu: f64, amplitudes: &[f64], aero: AeroModel) -> Result<MarchedDecay, String> {
     let case = Case::resolve(name).map_err(|e| e.to_string())?;
-    let problem = TrimProblem::new(&case, mu, 1.225, 8).map_err(|e| e.to_string())?;
-    let trim = problem.solve(&NewtonOptions { tolerance: 1e-9, ..NewtonOptions::default() }).map_err(|e| e.to_string())?;
+    let mut problem = TrimProblem::new(&case, mu, 1.225, 8).map_err(|e| e.to_string())?;
+    let options = NewtonOptions { tolerance: 1e-9, ..NewtonOptions::default() };
+    let trim = problem.solve(&options).map_err(|e| e.to_string())?;
     let floquet = rotor::analyse(&problem, &trim, &RotorOptions::default()).map_err(|e| e.to_string())?;
     let lag = floquet.find("regressive lag 1").ok_or("no regressive lag mode identified")?.clone();
     let lag_mode = problem.blade.modes.modes.iter().position(|m| m.label == ModeLabel::Lag && m.index == 1).ok_or("the blade has no lag mode")?;
-    let mut reference = Rotor::new(&case, &SimOptions::default()).map_err(|e| e.to_string())?;
-    reference.start_from_trim(&trim).map_err(|e| e.to_string())?;
+    let (start, sim) = match aero {
+        AeroModel::QuasiSteady => (trim, SimOptions::default()),
+        AeroModel::LeishmanBeddoes => {
+            problem.aero = coupled::AeroModel::LeishmanBeddoes;
+            let unsteady_trim = problem.solve(&options).map_err(|e| e.to_string())?;
+            (unsteady_trim, SimOptions { aero, azimuth_step: TAU / unsteady::SAMPLES as f64, ..SimOptions::default() })
+        }
+    };
+    let mut reference = Rotor::new(&case, &sim).map_err(|e| e.to_string())?;
+    reference.start_from_trim(&start).map_err(|e| e.to_string())?;
     let quarter = TAU / reference.omega() / 4.0;
     reference.advance(4.0 * SETTLE_REVOLUTIONS as f64 * quarter).map_err(|e| e.to_string())?;
     let marched = amplitudes
@@ -135,9 +149,10 @@ fn slope(x: &[f64], y: &[f64]) -> f64 {
 /// decade apart, so that agreement shows the perturbation is in the linear range.
 pub const MARCH_AMPLITUDES: [f64; 2] = [1e-3, 1e-2];
 
-/// The blades of the nonlinear time-domain check: the baseline, and symmetric A, whose trend
-/// differs from the paper's (the march shows that the difference is not the linearization's).
-pub const MARCHED_BLADES: [&str; 2] = ["baseline", "symmetric_a"];
+/// The runs of the nonlinear time-domain check, (blade, mu), quasi-steady as the Floquet
+/// analysis: the baseline at three speeds, and symmetric A (whose trend differs from the
+/// paper's; the march shows that the difference is not the linearization's).
+pub const MARCHED_RUNS: [(&str, f64); 4] = [("baseline", 0.1), ("baseline", 0.2), ("baseline", 0.35), ("symmetric_a", 0.35)];
 
 /// The lag stability section as Markdown, from the computed points.
 pub(super) fn markdown(data: &Data) -> String {
@@ -203,13 +218,14 @@ pub(super) fn markdown(data: &Data) -> String {
         out += "\nA missing point is a trim that did not converge (section 3).\n";
     }
     out += "\nNonlinear time-domain check (issue 6): the marching rotor (`sim`, quasi-steady, Pitt-Peters, 5 deg \
-            step) from the mu = 0.35 trim, perturbed by a regressive lag pattern at the Floquet frequency minus the \
-            unperturbed run (docs/stability.md says how, and why the two differ):\n\n";
-    for (blade, check) in &data.marched_lag {
+            step) from the trim, perturbed by a regressive lag pattern at the Floquet frequency minus the unperturbed \
+            run (docs/stability.md says how, and how the two models differ; the 2% of issue 6 is asserted at mu = 0.35, \
+            tests/stability_nonlinear.rs):\n\n";
+    for (blade, mu, check) in &data.marched_lag {
         match check {
-            Ok(check) => marched_markdown(&mut out, blade, check),
+            Ok(check) => marched_markdown(&mut out, blade, *mu, check),
             Err(e) => {
-                let _ = writeln!(out, "- {blade}: failed: {e}");
+                let _ = writeln!(out, "- {blade} at mu = {mu}: failed: {e}");
             }
         }
     }
@@ -225,9 +241,9 @@ pub(super) fn markdown(data: &Data) -> String {
     out
 }
 
-/// The nonlinear time-domain check's line for `blade`, appended to `out`.
-fn marched_markdown(out: &mut String, blade: &str, check: &MarchedDecay) {
-    let _ = write!(out, "- {blade} (pattern at {:.4}/rev rotating): decays at", check.rotating_frequency);
+/// The nonlinear time-domain check's line for `blade` at `mu`, appended to `out`.
+fn marched_markdown(out: &mut String, blade: &str, mu: f64, check: &MarchedDecay) {
+    let _ = write!(out, "- {blade} at mu = {mu} (pattern at {:.4}/rev rotating): decays at", check.rotating_frequency);
     for (a, m) in MARCH_AMPLITUDES.iter().zip(&check.marched) {
         let _ = write!(out, " {:.4} 1/s (amplitude {a:.0e}, {:+.2}%),", -m, 100.0 * (m / check.floquet - 1.0));
     }
