@@ -61,7 +61,7 @@ pub struct MarchedDecay {
     pub marched: Vec<f64>,
 }
 
-/// Trims `name` at `mu` (sea level, 8 modes), finds the Floquet regressive lag exponent
+/// Trims `name` at `mu` (sea level, `modes` blade modes), finds the Floquet regressive lag exponent
 /// ([`rotor::analyse`], default options), and marches the nonlinear rotor ([`Rotor`],
 /// Pitt-Peters inflow) from the trim: after [`SETTLE_REVOLUTIONS`], a copy is perturbed by the
 /// regressive lag pattern `zeta_m = a cos(nu Omega t + phi_m)` in the first lag mode of every
@@ -76,20 +76,21 @@ pub struct MarchedDecay {
 /// `aero` is the march's: quasi-steady (the Floquet analysis' own aerodynamics, default step),
 /// or Leishman-Beddoes states marched from the Leishman-Beddoes trim at the delta airloads' 2.5
 /// deg step, beside the quasi-steady Floquet result (the paper's stability aerodynamics).
-pub fn marched_regressive_lag_decay(name: &str, mu: f64, amplitudes: &[f64], aero: AeroModel) -> Result<MarchedDecay, String> {
+pub fn marched_regressive_lag_decay(name: &str, mu: f64, modes: usize, amplitudes: &[f64], aero: AeroModel) -> Result<MarchedDecay, String> {
     let case = Case::resolve(name).map_err(|e| e.to_string())?;
-    let mut problem = TrimProblem::new(&case, mu, 1.225, 8).map_err(|e| e.to_string())?;
+    let mut problem = TrimProblem::new(&case, mu, 1.225, modes).map_err(|e| e.to_string())?;
     let options = NewtonOptions { tolerance: 1e-9, ..NewtonOptions::default() };
     let trim = problem.solve(&options).map_err(|e| e.to_string())?;
     let floquet = rotor::analyse(&problem, &trim, &RotorOptions::default()).map_err(|e| e.to_string())?;
     let lag = floquet.find("regressive lag 1").ok_or("no regressive lag mode identified")?.clone();
     let lag_mode = problem.blade.modes.modes.iter().position(|m| m.label == ModeLabel::Lag && m.index == 1).ok_or("the blade has no lag mode")?;
+    let base = SimOptions { modes, ..SimOptions::default() };
     let (start, sim) = match aero {
-        AeroModel::QuasiSteady => (trim, SimOptions::default()),
+        AeroModel::QuasiSteady => (trim, base),
         AeroModel::LeishmanBeddoes => {
             problem.aero = coupled::AeroModel::LeishmanBeddoes;
             let unsteady_trim = problem.solve(&options).map_err(|e| e.to_string())?;
-            (unsteady_trim, SimOptions { aero, azimuth_step: TAU / unsteady::SAMPLES as f64, ..SimOptions::default() })
+            (unsteady_trim, SimOptions { aero, azimuth_step: TAU / unsteady::SAMPLES as f64, ..base })
         }
     };
     let mut reference = Rotor::new(&case, &sim).map_err(|e| e.to_string())?;
@@ -220,7 +221,9 @@ pub(super) fn markdown(data: &Data) -> String {
     out += "\nNonlinear time-domain check (issue 6): the marching rotor (`sim`, quasi-steady, Pitt-Peters, 5 deg \
             step) from the trim, perturbed by a regressive lag pattern at the Floquet frequency minus the unperturbed \
             run (docs/stability.md says how, and how the two models differ; the 2% of issue 6 is asserted at mu = 0.35, \
-            tests/stability_nonlinear.rs):\n\n";
+            tests/stability_nonlinear.rs). All with the paper's 8 modes, at which the march is not converged: with 9 or \
+            more it differs from the Floquet rate by 5 to 7% at mu = 0.2 and 0.35, an open difference \
+            (`cargo run --release --example march_vs_floquet`, docs/stability.md):\n\n";
     for (blade, mu, check) in &data.marched_lag {
         match check {
             Ok(check) => marched_markdown(&mut out, blade, *mu, check),
