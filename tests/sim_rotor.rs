@@ -220,6 +220,21 @@ fn a_collective_step_shows_the_dynamic_inflow_lag_of_thrust() {
     assert!(t63 >= tau && t63 <= 2.0 * tau, "63.2% time {t63:.4} s against tau {tau:.4} s");
 }
 
+/// Frozen inflow holds the three Pitt-Peters states where the trim put them (its Drees
+/// distribution: lambda1c = kx lambda0, lambda1s = ky lambda0) through a march, exactly, while
+/// the blades move.
+#[test]
+fn frozen_inflow_holds_the_trims_distribution() {
+    let mut rotor = started(0.35, &SimOptions { inflow: InflowModel::Frozen, ..SimOptions::default() });
+    let start = rotor.outputs().inflow;
+    let flexrotor::response::blade::InflowField::Drees(d) = trim(0.35).1.operating.inflow else { panic!("the trim's inflow is Drees'") };
+    assert_eq!(start, [d.induced, d.induced * d.kx, d.induced * d.ky]);
+    let flap = rotor.outputs().tip[0].flap;
+    rotor.advance(2.0 * TAU / rotor.omega() + 0.013).unwrap();
+    assert_eq!(rotor.outputs().inflow, start);
+    assert_ne!(rotor.outputs().tip[0].flap, flap);
+}
+
 /// Started from rest with the trim's controls and flight condition, the rotor settles on the
 /// trimmed periodic state: after 60 revolutions the mean and first harmonic of the tip flap
 /// within 1% and the mean inflow within 0.5% of the trim's.

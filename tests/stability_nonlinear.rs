@@ -4,7 +4,7 @@
 //! decays at the Floquet rate of the linearized rotor
 //! (`flexrotor::validation::stability::marched_regressive_lag_decay` says how).
 
-use flexrotor::sim::AeroModel;
+use flexrotor::sim::{AeroModel, SimOptions};
 use flexrotor::validation::stability::{MARCH_AMPLITUDES, MARCHED_RUNS, marched_regressive_lag_decay};
 
 /// Within 2% of the Floquet rate at mu = 0.35 (issue 6 acceptance), and the same rate for
@@ -15,7 +15,7 @@ use flexrotor::validation::stability::{MARCH_AMPLITUDES, MARCHED_RUNS, marched_r
 #[test]
 fn marched_nonlinear_regressive_lag_perturbation_decays_at_the_floquet_rate() {
     for (blade, mu) in MARCHED_RUNS.iter().filter(|r| r.1 == 0.35) {
-        let check = marched_regressive_lag_decay(blade, *mu, 8, &MARCH_AMPLITUDES, AeroModel::QuasiSteady).unwrap();
+        let check = marched_regressive_lag_decay(blade, *mu, 8, &MARCH_AMPLITUDES, &SimOptions::default()).unwrap();
         assert!(check.floquet < 0.0, "{blade}: regressive lag stable at mu = {mu}: {check:?}");
         for (a, marched) in MARCH_AMPLITUDES.iter().zip(&check.marched) {
             eprintln!("{blade}, amplitude {a:.0e}: marched {marched:.5} 1/s, Floquet {:.5} 1/s ({:+.2}%)", check.floquet, 100.0 * (marched / check.floquet - 1.0));
@@ -33,7 +33,7 @@ fn marched_nonlinear_regressive_lag_perturbation_decays_at_the_floquet_rate() {
 /// perturbation moves, docs/sim.md.)
 #[test]
 fn with_leishman_beddoes_states_and_no_reverse_flow_the_regressive_lag_decays_at_one_rate() {
-    let check = marched_regressive_lag_decay("baseline", 0.1, 8, &MARCH_AMPLITUDES, AeroModel::LeishmanBeddoes).unwrap();
+    let check = marched_regressive_lag_decay("baseline", 0.1, 8, &MARCH_AMPLITUDES, &SimOptions { aero: AeroModel::LeishmanBeddoes, ..SimOptions::default() }).unwrap();
     let (small, large) = (check.marched[0], check.marched[1]);
     eprintln!("Leishman-Beddoes march at mu = 0.1: {small:.5} / {large:.5} 1/s; quasi-steady Floquet {:.5} 1/s", check.floquet);
     assert!(small < 0.0, "the regressive lag decays: {small:.5} 1/s");

@@ -68,6 +68,8 @@ pub enum Inflow {
     Drees,
     /// Three-state Pitt-Peters dynamic inflow.
     PittPeters,
+    /// The Pitt-Peters states held where they start (a prescribed inflow).
+    Frozen,
 }
 
 /// Everything that defines a run; written to the log's metadata and read back by replay.
@@ -95,11 +97,9 @@ impl Run {
     pub(crate) fn from_options(file: &str, options: &BTreeMap<String, String>) -> Result<Self, String> {
         let get = |key: &str| options.get(key).ok_or_else(|| format!("{file}: the log's metadata has no option `{key}`"));
         let number = |key: &str| -> Result<f64, String> { get(key)?.parse().map_err(|_| format!("{file}: metadata option `{key}` = `{}` is not a number", options[key])) };
-        let inflow = match get("inflow")?.as_str() {
-            "drees" => InflowModel::Drees,
-            "pitt-peters" => InflowModel::PittPeters,
-            other => return Err(format!("{file}: metadata option `inflow` = `{other}` is not drees or pitt-peters")),
-        };
+        let inflow = get("inflow").and_then(|name| {
+            InflowModel::from_name(name).ok_or_else(|| format!("{file}: metadata option `inflow` = `{name}` is not drees, pitt-peters or frozen"))
+        })?;
         let start = match get("start")?.as_str() {
             "trim" => Start::Trim,
             "rest" => Start::Rest,
@@ -159,7 +159,11 @@ pub fn run(args: &SimulateArgs) -> CommandResult {
         return Err(format!("--log-interval {interval} must be positive and at most the duration").into());
     }
     let case = Case::resolve(&args.case)?;
-    let inflow = if args.inflow == Inflow::Drees { InflowModel::Drees } else { InflowModel::PittPeters };
+    let inflow = match args.inflow {
+        Inflow::Drees => InflowModel::Drees,
+        Inflow::PittPeters => InflowModel::PittPeters,
+        Inflow::Frozen => InflowModel::Frozen,
+    };
     let options = SimOptions { modes: args.modes, inflow, density: args.density, ..SimOptions::default() };
     // The default log interval depends on the rotor: set once it is built.
     let mut run = Run { options, start: args.start, mu: args.mu, duration: args.duration, log_interval: args.log_interval.unwrap_or(f64::NAN) };
@@ -192,13 +196,15 @@ pub fn run(args: &SimulateArgs) -> CommandResult {
 mod tests {
     use super::*;
 
-    /// The metadata options of a run read back as the same run, Leishman-Beddoes included (so
-    /// that replay re-runs the logged aerodynamics).
+    /// The metadata options of a run read back as the same run, with either aerodynamics and
+    /// every inflow model (so that replay re-runs what was logged).
     #[test]
     fn a_run_survives_its_metadata() {
         for aero in [AeroModel::QuasiSteady, AeroModel::LeishmanBeddoes] {
-            let run = Run { options: SimOptions { aero, modes: 5, ..SimOptions::default() }, start: Start::Trim, mu: 0.25, duration: 0.5, log_interval: 0.01 };
-            assert_eq!(Run::from_options("run.mcap", &run.info("baseline", "").options).unwrap(), run);
+            for inflow in InflowModel::ALL {
+                let run = Run { options: SimOptions { aero, inflow, modes: 5, ..SimOptions::default() }, start: Start::Trim, mu: 0.25, duration: 0.5, log_interval: 0.01 };
+                assert_eq!(Run::from_options("run.mcap", &run.info("baseline", "").options).unwrap(), run);
+            }
         }
     }
 }

@@ -9,7 +9,7 @@ use mcap::records::{MessageHeader, Metadata};
 use mcap::{Attachment, Compression, WriteOptions, Writer};
 
 use super::frames::rotor_frames;
-use crate::sim::{AeroModel, InflowModel, SimOptions};
+use crate::sim::{AeroModel, SimOptions};
 use super::schema::ChannelSchema;
 use super::{CASE_ATTACHMENT, CASE_MEDIA_TYPE, LogError, MESSAGE_ENCODING, METADATA_NAME, SCHEMA_ENCODING, TOPIC_TF};
 
@@ -48,7 +48,7 @@ impl RunInfo {
     pub fn model(self, o: &SimOptions) -> Self {
         self.option("modes", o.modes)
             .option("aero", if o.aero == AeroModel::LeishmanBeddoes { "leishman-beddoes" } else { "quasi-steady" })
-            .option("inflow", if o.inflow == InflowModel::Drees { "drees" } else { "pitt-peters" })
+            .option("inflow", o.inflow.name())
             .option("azimuth_step", o.azimuth_step)
             .option("density", o.density)
     }

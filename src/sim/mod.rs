@@ -36,6 +36,28 @@ pub enum InflowModel {
     /// moments.
     #[default]
     PittPeters,
+    /// The three Pitt-Peters states held where they start (from a trim: its Drees
+    /// distribution): a prescribed inflow, as a stability analysis without inflow dynamics.
+    Frozen,
+}
+
+impl InflowModel {
+    /// Every model, in the order of [`Self::name`].
+    pub const ALL: [Self; 3] = [Self::Drees, Self::PittPeters, Self::Frozen];
+
+    /// The model's name in the CLI and the logs' metadata.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Drees => "drees",
+            Self::PittPeters => "pitt-peters",
+            Self::Frozen => "frozen",
+        }
+    }
+
+    /// The model called `name`, if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
 }
 
 /// Settings of the marching model.

@@ -206,7 +206,7 @@ impl Rotor {
         }
         let lambda0 = trim.induced_inflow;
         let (kx, ky) = match (trim.operating.inflow, self.options.inflow) {
-            (InflowField::Drees(d), InflowModel::PittPeters) => (d.kx, d.ky),
+            (InflowField::Drees(d), InflowModel::PittPeters | InflowModel::Frozen) => (d.kx, d.ky),
             _ => (0.0, 0.0),
         };
         let i = self.inflow_offset();
@@ -430,7 +430,7 @@ impl Rotor {
                 let d = DreesInflow::new(mu, lambda_free + lambda0, lambda0).map_err(|e| e.to_string())?;
                 (d.kx, d.ky)
             }
-            InflowModel::PittPeters => (inflow.lambda1c / lambda0, inflow.lambda1s / lambda0),
+            InflowModel::PittPeters | InflowModel::Frozen => (inflow.lambda1c / lambda0, inflow.lambda1s / lambda0),
         };
         kx -= self.inputs.q_hub / (omega * lambda0);
         ky += self.inputs.p_hub / (omega * lambda0);
@@ -604,7 +604,7 @@ impl Rotor {
 
     /// `dlambda/dt`: Pitt-Peters driven by the aerodynamic thrust and moments at the hub
     /// `aerodynamic`; Drees: the mean state alone, `M_0 dlambda0/dpsi = C_T - 2 V_T lambda0`
-    /// (momentum with apparent mass).
+    /// (momentum with apparent mass); frozen: zero.
     fn inflow_rate(&self, inflow: &PittPetersState, aerodynamic: &HubLoads) -> Result<[f64; 3], String> {
         let hub = aerodynamic;
         let (mu, lambda_free) = self.free_stream();
@@ -627,6 +627,7 @@ impl Rotor {
                 let rate = pitt_peters::derivative(&input, inflow).map_err(|e| e.to_string())?;
                 Ok([omega * rate.lambda0, omega * rate.lambda1s, omega * rate.lambda1c])
             }
+            InflowModel::Frozen => Ok([0.0; 3]),
         }
     }
 }

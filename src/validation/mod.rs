@@ -12,7 +12,7 @@ mod trim;
 use rayon::prelude::*;
 
 use crate::case::Case;
-use crate::sim::AeroModel;
+use crate::sim::SimOptions;
 use crate::stability::rotor::RotorOptions;
 use crate::trim::coupled::{TrimProblem, TrimSolution};
 use crate::trim::solver::NewtonOptions;
@@ -113,7 +113,7 @@ pub fn compute(settings: &Settings) -> Data {
     }
     let (points, marched_lag) = rayon::join(
         || jobs.into_par_iter().map(|(blade, mu, lag)| trim_point(settings, blade, mu, lag)).collect(),
-        || stability::MARCHED_RUNS.par_iter().map(|&(blade, mu)| (blade, mu, stability::marched_regressive_lag_decay(blade, mu, 8, &stability::MARCH_AMPLITUDES, AeroModel::QuasiSteady))).collect(),
+        || stability::MARCHED_RUNS.par_iter().map(|&(blade, mu)| (blade, mu, stability::marched_regressive_lag_decay(blade, mu, 8, &stability::MARCH_AMPLITUDES, &SimOptions::default()))).collect(),
     );
     Data { settings: settings.clone(), points, marched_lag }
 }

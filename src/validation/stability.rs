@@ -10,7 +10,7 @@ use super::Data;
 use crate::beam::ModeLabel;
 use crate::case::Case;
 use crate::response::unsteady;
-use crate::sim::{AeroModel, Rotor, SimOptions};
+use crate::sim::{AeroModel, InflowModel, Rotor, SimOptions};
 use crate::stability::rotor::{self, RotorOptions};
 use crate::trim::coupled::{self, TrimProblem, TrimSolution};
 use crate::trim::solver::NewtonOptions;
@@ -73,24 +73,33 @@ pub struct MarchedDecay {
 /// same at each sample) and the decay rate is the least-squares slope of `ln |(zeta_1c,
 /// zeta_1s)|` after [`SKIPPED_REVOLUTIONS`].
 ///
-/// `aero` is the march's: quasi-steady (the Floquet analysis' own aerodynamics, default step),
-/// or Leishman-Beddoes states marched from the Leishman-Beddoes trim at the delta airloads' 2.5
-/// deg step, beside the quasi-steady Floquet result (the paper's stability aerodynamics).
-pub fn marched_regressive_lag_decay(name: &str, mu: f64, modes: usize, amplitudes: &[f64], aero: AeroModel) -> Result<MarchedDecay, String> {
+/// `march` sets the march's aerodynamics and inflow (its other fields are ignored):
+/// - aerodynamics: quasi-steady (the Floquet analysis' own, default step), or Leishman-Beddoes
+///   states marched from the Leishman-Beddoes trim at the delta airloads' 2.5 deg step, beside
+///   the quasi-steady Floquet result (the paper's stability aerodynamics);
+/// - inflow: Pitt-Peters (the Floquet analysis with its dynamic inflow), or frozen at the trim's
+///   (the Floquet analysis without inflow states; Drees is refused, having no Floquet
+///   counterpart).
+pub fn marched_regressive_lag_decay(name: &str, mu: f64, modes: usize, amplitudes: &[f64], march: &SimOptions) -> Result<MarchedDecay, String> {
     let case = Case::resolve(name).map_err(|e| e.to_string())?;
     let mut problem = TrimProblem::new(&case, mu, 1.225, modes).map_err(|e| e.to_string())?;
     let options = NewtonOptions { tolerance: 1e-9, ..NewtonOptions::default() };
     let trim = problem.solve(&options).map_err(|e| e.to_string())?;
-    let floquet = rotor::analyse(&problem, &trim, &RotorOptions::default()).map_err(|e| e.to_string())?;
+    let dynamic_inflow = match march.inflow {
+        InflowModel::PittPeters => true,
+        InflowModel::Frozen => false,
+        InflowModel::Drees => return Err("the nonlinear check marches Pitt-Peters or frozen inflow; Drees' has no Floquet counterpart".into()),
+    };
+    let floquet = rotor::analyse(&problem, &trim, &RotorOptions { dynamic_inflow, ..RotorOptions::default() }).map_err(|e| e.to_string())?;
     let lag = floquet.find("regressive lag 1").ok_or("no regressive lag mode identified")?.clone();
     let lag_mode = problem.blade.modes.modes.iter().position(|m| m.label == ModeLabel::Lag && m.index == 1).ok_or("the blade has no lag mode")?;
-    let base = SimOptions { modes, ..SimOptions::default() };
-    let (start, sim) = match aero {
+    let base = SimOptions { modes, inflow: march.inflow, ..SimOptions::default() };
+    let (start, sim) = match march.aero {
         AeroModel::QuasiSteady => (trim, base),
         AeroModel::LeishmanBeddoes => {
             problem.aero = coupled::AeroModel::LeishmanBeddoes;
             let unsteady_trim = problem.solve(&options).map_err(|e| e.to_string())?;
-            (unsteady_trim, SimOptions { aero, azimuth_step: TAU / unsteady::SAMPLES as f64, ..base })
+            (unsteady_trim, SimOptions { aero: march.aero, azimuth_step: TAU / unsteady::SAMPLES as f64, ..base })
         }
     };
     let mut reference = Rotor::new(&case, &sim).map_err(|e| e.to_string())?;
@@ -222,8 +231,9 @@ pub(super) fn markdown(data: &Data) -> String {
             step) from the trim, perturbed by a regressive lag pattern at the Floquet frequency minus the unperturbed \
             run (docs/stability.md says how, and how the two models differ; the 2% of issue 6 is asserted at mu = 0.35, \
             tests/stability_nonlinear.rs). All with the paper's 8 modes, at which the march is not converged: with 9 or \
-            more it differs from the Floquet rate by 5 to 7% at mu = 0.2 and 0.35, an open difference \
-            (`cargo run --release --example march_vs_floquet`, docs/stability.md):\n\n";
+            more it differs from the Floquet rate by 5 to 7% at mu = 0.2 and 0.35, an open difference in the \
+            inflow coupling (with the inflow frozen in the march and left out of the Floquet analysis they agree within \
+            0.5%; `cargo run --release --example march_vs_floquet`, docs/stability.md):\n\n";
     for (blade, mu, check) in &data.marched_lag {
         match check {
             Ok(check) => marched_markdown(&mut out, blade, *mu, check),
