@@ -145,10 +145,10 @@ fn rotating_derivative(model: &RotorModel, psi: f64, y: &[f64]) -> Vec<f64> {
             dy[nb + m * n + i] = acc[(i, 0)];
         }
         let load = |r: usize| (0..n).map(|j| b.loads[(r, j)] * xi[j] + b.loads[(r, n + j)] * rate[j]).sum::<f64>() + b.loads[(r, 2 * n)] * lambda[0] + b.loads[(r, 2 * n + 1)] * linear;
-        let (t, s) = (load(0), load(1));
-        f[0] += t / norm;
-        f[1] += s * sin / norm;
-        f[2] += s * cos / norm;
+        // The blade's hub thrust, roll and negative pitch moment over R at its own azimuth.
+        for (i, fi) in f.iter_mut().enumerate() {
+            *fi += load(i) / norm;
+        }
     }
     for i in 0..3 {
         dy[2 * nb + i] = (0..3).map(|j| inflow.jacobian[i][j] * lambda[j]).sum::<f64>() + f[i] / flexrotor::inflow::pitt_peters::APPARENT_MASS[i];

@@ -16,8 +16,10 @@
 //! aerodynamic derivatives (quasi-steady strip theory, as the paper's stability analysis) by
 //! central differences of the section loads. `d lambda_u` is a uniform and `d lambda_r = r eps`
 //! a radially linear perturbation of the inflow ratio (the shapes of the Pitt-Peters states).
-//! The blade's aerodynamic thrust `t = int F_z dx` and first moment `s = int F_z (x/R) dx`
-//! (blade frame, N) are linearized the same way, for the inflow forcing.
+//! The blade's aerodynamic contribution to the hub thrust and to the hub roll and pitch moments
+//! (frame H, [`crate::loads::hub::blade_contribution`] of the aerodynamic root loads, moments
+//! taken about the deformed blade as in the force summation) is linearized the same way, for the
+//! inflow forcing.
 //!
 //! The coefficient matrices are sampled at `samples` equally spaced azimuths and represented
 //! by their trigonometric interpolant, so that any azimuth the Floquet integration asks for
@@ -30,6 +32,7 @@ use crate::beam::assembly::{self, global_index};
 use crate::beam::element::{ELEMENT_DOFS, KINETIC_FIELDS};
 use crate::beam::{BeamModel, ModeSet, modes};
 use crate::inflow::DreesInflow;
+use crate::loads::hub::{BladeRootLoads, blade_contribution};
 use crate::response::blade::{InflowField, ModalBlade, Operating};
 use crate::response::fet::PeriodicResponse;
 
@@ -50,7 +53,9 @@ pub struct BladeMatrices {
     /// `[B_u, B_r]`: generalized force over `Omega^2` per unit uniform and per unit radially
     /// linear inflow ratio perturbation, modes by 2.
     pub inflow: Mat<f64>,
-    /// Rows `[t, s]` (N): derivatives of the blade thrust and first moment with respect to
+    /// Rows `[F_z, M_x / R, -M_y / R]` (N): derivatives of the blade's aerodynamic contribution
+    /// to the hub thrust, roll moment and (negative) pitch moment over R (frame H, the blade at
+    /// this azimuth), the generalized forces of the Pitt-Peters shapes, with respect to
     /// `[xi (modes), xi' (modes), lambda_u, lambda_r]`.
     pub loads: Mat<f64>,
 }
@@ -159,8 +164,11 @@ impl LinearizedBlade {
     }
 }
 
+/// Rows of [`BladeMatrices::loads`].
+pub const LOAD_ROWS: usize = 3;
+
 fn flat_len(n: usize) -> usize {
-    2 * n * n + 2 * n + 2 * (2 * n + 2)
+    2 * n * n + 2 * n + LOAD_ROWS * (2 * n + 2)
 }
 
 fn unflatten(n: usize, flat: &[f64]) -> BladeMatrices {
@@ -170,7 +178,7 @@ fn unflatten(n: usize, flat: &[f64]) -> BladeMatrices {
         offset += rows * cols;
         m
     };
-    BladeMatrices { stiffness: take(n, n), damping: take(n, n), inflow: take(n, 2), loads: take(2, 2 * n + 2) }
+    BladeMatrices { stiffness: take(n, n), damping: take(n, n), inflow: take(n, 2), loads: take(LOAD_ROWS, 2 * n + 2) }
 }
 
 /// What the linearization at one azimuth needs.
@@ -201,21 +209,27 @@ impl<'a> Sampler<'a> {
         Self { blade, op, basis, gyroscopic_derivatives, station_modes }
     }
 
-    /// `[Psi^T Q / Omega^2 (modes), t, s]` at a state, rates and inflow.
+    /// `[Psi^T Q / Omega^2 (modes), F_z, M_x / R, -M_y / R]` at a state, rates and inflow: the
+    /// generalized aerodynamic forces and the blade's aerodynamic hub contribution.
     fn aero(&self, op: &Operating, psi: f64, q: &[f64], q_t: &[f64]) -> Vec<f64> {
         let n = self.basis.ncols();
         let omega_sq = self.blade.beam.omega.powi(2);
         let radius = self.blade.beam.radius;
-        let mut out = vec![0.0; n + 2];
+        let (pitch, _, pitch_psipsi) = op.controls.at(psi);
+        let mut out = vec![0.0; n + LOAD_ROWS];
+        let mut root = BladeRootLoads::default();
         for (st, fields) in self.blade.stations.iter().zip(&self.station_modes) {
-            let (loads, _) = self.blade.station_loads(st, op, psi, q, q_t);
+            let (x_q, x_t) = (st.values(q), st.values(q_t));
+            let (loads, _) = self.blade.loads_from_fields(st, op, psi, &x_q, &x_t);
             let p = [loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment];
             for j in 0..n {
                 out[j] += st.weight * (0..KINETIC_FIELDS).map(|r| fields[(r, j)] * p[r]).sum::<f64>() / omega_sq;
             }
-            out[n] += st.weight * loads.force.z;
-            out[n + 1] += st.weight * loads.force.z * st.radius / radius;
+            let (_, aerodynamic) = self.blade.station_root_loads(st, (pitch, pitch_psipsi), &loads, &x_q, &x_t);
+            root = BladeRootLoads { force: root.force + aerodynamic.force, moment: root.moment + aerodynamic.moment };
         }
+        let hub = blade_contribution(&root, psi, self.blade.beam.precone, self.blade.beam.hub_length);
+        out[n..].copy_from_slice(&[hub.force.z, hub.moment.x / radius, -hub.moment.y / radius]);
         out
     }
 
@@ -239,7 +253,7 @@ impl<'a> Sampler<'a> {
             }
         }
         let mut c = self.basis.transpose() * &system.gyroscopic * &self.basis * (1.0 / omega);
-        let mut loads = Mat::<f64>::zeros(2, 2 * n + 2);
+        let mut loads = Mat::<f64>::zeros(LOAD_ROWS, 2 * n + 2);
         let mut inflow = Mat::<f64>::zeros(n, 2);
         // Central differences: columns of -dQ/dxi into K, -dQ/dxi' into C, the loads' rows.
         let mut record = |column: usize, plus: &[f64], minus: &[f64], h: f64| {
@@ -251,8 +265,9 @@ impl<'a> Sampler<'a> {
                     j => inflow[(i, j - 2 * n)] = d[i],
                 }
             }
-            loads[(0, column)] = d[n];
-            loads[(1, column)] = d[n + 1];
+            for r in 0..LOAD_ROWS {
+                loads[(r, column)] = d[n + r];
+            }
         };
         for j in 0..n {
             let along = |v: &[f64], scale: f64| (0..v.len()).map(|i| v[i] + scale * self.basis[(i, j)]).collect::<Vec<f64>>();

@@ -11,9 +11,9 @@
 //! `d lambda' = J d lambda + M^-1 d f`, `J` the Jacobian of
 //! [`crate::inflow::pitt_peters::derivative`] (central differences, mass-flow parameters
 //! included) about the steady inflow of the trimmed thrust, and the forcing the perturbation
-//! of `f = [C_T, C_Mx, -C_My] = sum_m [t_m, s_m sin psi_m, s_m cos psi_m] / (rho pi R^2 (Omega R)^2)`
-//! with each blade's linearized thrust `t` and first moment `s` (blade-frame normal force, small
-//! angles). The fixed-frame state is `x = [b; b'; d lambda]` (b coordinate-major within each
+//! of `f = [C_T, C_Mx, -C_My] = sum_m [F_z, M_x / R, -M_y / R]_m / (rho pi R^2 (Omega R)^2)`
+//! with each blade's linearized aerodynamic contribution to the hub loads (frame H, moments
+//! about the deformed blade, as the marching rotor drives its inflow). The fixed-frame state is `x = [b; b'; d lambda]` (b coordinate-major within each
 //! blade mode), `x' = A(psi) x` per rev, and Floquet theory over `2 pi / N` gives the exponents;
 //! times Omega they are in 1/s.
 
@@ -216,21 +216,18 @@ impl RotorModel {
         for (m, b) in matrices.iter().enumerate() {
             let (sin, cos) = azimuth(m).sin_cos();
             let shape = [[1.0, 0.0, 0.0], [0.0, sin, cos]];
-            let weights = [[1.0, 0.0], [0.0, sin], [0.0, cos]];
             for i in 0..n {
                 for (k, &s) in states.iter().enumerate() {
                     forcing[(m * n + i, k)] = b.inflow[(i, 0)] * shape[0][s] + b.inflow[(i, 1)] * shape[1][s];
                 }
             }
             for (row, &r) in states.iter().enumerate() {
-                let w = weights[r];
                 for j in 0..n {
-                    load_disp[(row, m * n + j)] = (w[0] * b.loads[(0, j)] + w[1] * b.loads[(1, j)]) / norm;
-                    load_rate[(row, m * n + j)] = (w[0] * b.loads[(0, n + j)] + w[1] * b.loads[(1, n + j)]) / norm;
+                    load_disp[(row, m * n + j)] = b.loads[(r, j)] / norm;
+                    load_rate[(row, m * n + j)] = b.loads[(r, n + j)] / norm;
                 }
                 for (k, &s) in states.iter().enumerate() {
-                    let per_state = |r: usize| b.loads[(r, 2 * n)] * shape[0][s] + b.loads[(r, 2 * n + 1)] * shape[1][s];
-                    load_inflow[(row, k)] += (w[0] * per_state(0) + w[1] * per_state(1)) / norm;
+                    load_inflow[(row, k)] += (b.loads[(r, 2 * n)] * shape[0][s] + b.loads[(r, 2 * n + 1)] * shape[1][s]) / norm;
                 }
             }
         }

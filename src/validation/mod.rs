@@ -80,8 +80,8 @@ pub struct Data {
     pub settings: Settings,
     /// The points, each (blade, mu) once.
     pub points: Vec<TrimPoint>,
-    /// The nonlinear time-domain check of the regressive lag decay (8 modes whatever the
-    /// settings) of each of [`stability::MARCHED_RUNS`], or why it failed.
+    /// The nonlinear time-domain check of the regressive lag decay ([`stability::MARCHED_MODES`]
+    /// whatever the settings) of each of [`stability::MARCHED_RUNS`], or why it failed.
     pub marched_lag: Vec<(&'static str, f64, Result<stability::MarchedDecay, String>)>,
 }
 
@@ -113,7 +113,7 @@ pub fn compute(settings: &Settings) -> Data {
     }
     let (points, marched_lag) = rayon::join(
         || jobs.into_par_iter().map(|(blade, mu, lag)| trim_point(settings, blade, mu, lag)).collect(),
-        || stability::MARCHED_RUNS.par_iter().map(|&(blade, mu)| (blade, mu, stability::marched_regressive_lag_decay(blade, mu, 8, &stability::MARCH_AMPLITUDES, &SimOptions::default()))).collect(),
+        || stability::MARCHED_RUNS.par_iter().map(|&(blade, mu)| (blade, mu, stability::marched_regressive_lag_decay(blade, mu, stability::MARCHED_MODES, &stability::MARCH_AMPLITUDES, &SimOptions::default()))).collect(),
     );
     Data { settings: settings.clone(), points, marched_lag }
 }

@@ -159,6 +159,11 @@ fn slope(x: &[f64], y: &[f64]) -> f64 {
 /// decade apart, so that agreement shows the perturbation is in the linear range.
 pub const MARCH_AMPLITUDES: [f64; 2] = [1e-3, 1e-2];
 
+/// Blade modes of the nonlinear time-domain check, in the march and the Floquet analysis: the
+/// march's modes, about the static equilibrium, need torsion 2 (the ninth) for its lag damping
+/// to converge; the Floquet analysis' are converged from 6 (docs/stability.md).
+pub const MARCHED_MODES: usize = 12;
+
 /// The runs of the nonlinear time-domain check, (blade, mu), quasi-steady as the Floquet
 /// analysis: the baseline at three speeds, and symmetric A (whose trend differs from the
 /// paper's; the march shows that the difference is not the linearization's).
@@ -227,13 +232,13 @@ pub(super) fn markdown(data: &Data) -> String {
     if !failures.is_empty() {
         out += "\nA missing point is a trim that did not converge (section 3).\n";
     }
-    out += "\nNonlinear time-domain check (issue 6): the marching rotor (`sim`, quasi-steady, Pitt-Peters, 5 deg \
-            step) from the trim, perturbed by a regressive lag pattern at the Floquet frequency minus the unperturbed \
-            run (docs/stability.md says how, and how the two models differ; the 2% of issue 6 is asserted at mu = 0.35, \
-            tests/stability_nonlinear.rs). All with the paper's 8 modes, at which the march is not converged: with 9 or \
-            more it differs from the Floquet rate by 5 to 7% at mu = 0.2 and 0.35, an open difference in the \
-            inflow coupling (with the inflow frozen in the march and left out of the Floquet analysis they agree within \
-            0.5%; `cargo run --release --example march_vs_floquet`, docs/stability.md):\n\n";
+    let _ = write!(
+        out,
+        "\nNonlinear time-domain check (issue 6): the marching rotor (`sim`, quasi-steady, Pitt-Peters, 5 deg step) from \
+         the trim, perturbed by a regressive lag pattern at the Floquet frequency minus the unperturbed run, both models \
+         with {MARCHED_MODES} modes (the march is not converged at 8; docs/stability.md says how, and how the two models \
+         differ; `cargo run --release --example march_vs_floquet` tabulates the mode counts):\n\n"
+    );
     for (blade, mu, check) in &data.marched_lag {
         match check {
             Ok(check) => marched_markdown(&mut out, blade, *mu, check),
@@ -248,7 +253,7 @@ pub(super) fn markdown(data: &Data) -> String {
             aeroelastic flap frequency to just below the lag frequency, and the lag mode borrows the flap mode's \
             damping. In forward flight the softened flap mode degrades, and A's advantage falls to +7% at mu = 0.35 \
             without dynamic inflow (+38% with the incompressible airfoil: compressibility does most of the fall). With inflow the lateral state keeps the flap mode up, and the advantage stays at \
-            +30%. With 25% more K45 and no inflow, the model shows the paper's crossover. Which element of the 1993 \
+            +28%. With 25% more K45 and no inflow, the model shows the paper's crossover. Which element of the 1993 \
             analysis tips the balance is not known: docs/stability.md, \"Symmetric A: why it stays above the \
             baseline\", and docs/symmetric_a_study.md.\n\n";
     out
