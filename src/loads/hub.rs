@@ -14,6 +14,13 @@ pub struct BladeRootLoads {
     pub moment: Vector3<f64>,
 }
 
+impl std::ops::Add for BladeRootLoads {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        Self { force: self.force + o.force, moment: self.moment + o.moment }
+    }
+}
+
 /// Forces and moments at the hub centre in frame H, N and N m.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct HubLoads {

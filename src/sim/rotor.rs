@@ -570,8 +570,8 @@ impl Rotor {
                 }
                 st.add_modal_load(&[loads.force.x, loads.force.y, 0.0, loads.force.z, 0.0, loads.moment], -st.weight, forces);
                 let (rest, aero_part) = blade.station_root_loads(st, (pitch, pitch_psipsi), &loads, &x_q, &x_t);
-                root = add_root(root, rest);
-                root_aerodynamic = add_root(root_aerodynamic, aero_part);
+                root = root + rest;
+                root_aerodynamic = root_aerodynamic + aero_part;
             }
             let hub_rate = self.hub_rate_along(psi_m);
             for k in 0..n {
@@ -584,7 +584,7 @@ impl Rotor {
             if with_hub {
                 for st in &blade.stations {
                     let x_q = st.modal_values(st.reference(), eta);
-                    root = add_root(root, blade.station_acceleration_root_loads(st, &x_q, &st.modal_values(&[0.0; KINETIC_FIELDS], accel)));
+                    root = root + blade.station_acceleration_root_loads(st, &x_q, &st.modal_values(&[0.0; KINETIC_FIELDS], accel));
                 }
                 hub = hub + hub::blade_contribution(&self.with_hub_rate_inertia(root, psi_m), psi_m, blade.beam.precone, blade.beam.hub_length);
             }
@@ -630,11 +630,6 @@ impl Rotor {
             InflowModel::Frozen => Ok([0.0; 3]),
         }
     }
-}
-
-/// The sum of two blades' or stations' root loads.
-fn add_root(a: BladeRootLoads, b: BladeRootLoads) -> BladeRootLoads {
-    BladeRootLoads { force: a.force + b.force, moment: a.moment + b.moment }
 }
 
 /// A flight condition for reading the constant modal mass.

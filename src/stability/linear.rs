@@ -226,7 +226,7 @@ impl<'a> Sampler<'a> {
                 out[j] += st.weight * (0..KINETIC_FIELDS).map(|r| fields[(r, j)] * p[r]).sum::<f64>() / omega_sq;
             }
             let (_, aerodynamic) = self.blade.station_root_loads(st, (pitch, pitch_psipsi), &loads, &x_q, &x_t);
-            root = BladeRootLoads { force: root.force + aerodynamic.force, moment: root.moment + aerodynamic.moment };
+            root = root + aerodynamic;
         }
         let hub = blade_contribution(&root, psi, self.blade.beam.precone, self.blade.beam.hub_length);
         out[n..].copy_from_slice(&[hub.force.z, hub.moment.x / radius, -hub.moment.y / radius]);
