@@ -22,7 +22,7 @@ fn table(inflow: InflowModel) {
     let march = SimOptions { inflow, ..SimOptions::default() };
     let rows: Vec<String> = jobs
         .par_iter()
-        .map(|&(blade, mu, modes)| match marched_regressive_lag_decay(blade, mu, modes, &[1e-3], &march) {
+        .map(|&(blade, mu, modes)| match marched_regressive_lag_decay(blade, mu, modes, &[1e-3], &march, None) {
             Ok(c) => format!("| {blade} | {mu} | {modes} | {:.4} | {:.4} | {:+.2}% |", -c.floquet, -c.marched[0], 100.0 * (c.marched[0] / c.floquet - 1.0)),
             Err(e) => format!("| {blade} | {mu} | {modes} | failed: {e} | | |"),
         })

@@ -149,6 +149,10 @@ pub struct TrimProblem {
     pub aero: AeroModel,
     /// The Leishman-Beddoes parameters of the blade section.
     pub unsteady: LbParameters,
+    /// Drees' gradients `(kx, ky)` held at these values in forward flight, in place of Drees'
+    /// formulas (`None`, the default): a trim about another inflow distribution, such as the
+    /// Pitt-Peters harmonics the marching rotor settles on (docs/stability.md).
+    pub inflow_gradients: Option<(f64, f64)>,
 }
 
 impl TrimProblem {
@@ -178,7 +182,7 @@ impl TrimProblem {
         aero.options.compressibility = rotor.compressibility;
         let unsteady = LbParameters::new(rotor.chord, aero.speed_of_sound, rotor.airfoil.c1).map_err(|e| bad(e.to_string()))?;
         let blade = ModalBlade::new(beam, modes, aero)?;
-        Ok(Self { case: case.name.clone(), blade, vehicle, blades: rotor.blades, solidity, flight, fet: FetOptions::default(), aero: AeroModel::QuasiSteady, unsteady })
+        Ok(Self { case: case.name.clone(), blade, vehicle, blades: rotor.blades, solidity, flight, fet: FetOptions::default(), aero: AeroModel::QuasiSteady, unsteady, inflow_gradients: None })
     }
 
     /// Sets the weight so that the thrust coefficient over solidity at the trim is about
@@ -214,7 +218,11 @@ impl TrimProblem {
         let mu = self.flight.airspeed * c.alpha_s.cos() / tip;
         let lambda = self.flight.airspeed * c.alpha_s.sin() * c.phi_s.cos() / tip + x[6];
         let inflow = if mu > 1e-9 {
-            InflowField::Drees(DreesInflow::new(mu, lambda, x[6]).map_err(|e| TrimError::Evaluation(e.to_string()))?)
+            let drees = DreesInflow::new(mu, lambda, x[6]).map_err(|e| TrimError::Evaluation(e.to_string()))?;
+            InflowField::Drees(match self.inflow_gradients {
+                Some((kx, ky)) => DreesInflow { kx, ky, ..drees },
+                None => drees,
+            })
         } else {
             InflowField::Uniform(lambda)
         };

@@ -113,7 +113,7 @@ pub fn compute(settings: &Settings) -> Data {
     }
     let (points, marched_lag) = rayon::join(
         || jobs.into_par_iter().map(|(blade, mu, lag)| trim_point(settings, blade, mu, lag)).collect(),
-        || stability::MARCHED_RUNS.par_iter().map(|&(blade, mu)| (blade, mu, stability::marched_regressive_lag_decay(blade, mu, stability::MARCHED_MODES, &stability::MARCH_AMPLITUDES, &SimOptions::default()))).collect(),
+        || stability::MARCHED_RUNS.par_iter().map(|&(blade, mu)| (blade, mu, stability::marched_regressive_lag_decay(blade, mu, stability::MARCHED_MODES, &stability::MARCH_AMPLITUDES, &SimOptions::default(), None))).collect(),
     );
     Data { settings: settings.clone(), points, marched_lag }
 }

@@ -80,9 +80,14 @@ pub struct MarchedDecay {
 /// - inflow: Pitt-Peters (the Floquet analysis with its dynamic inflow), or frozen at the trim's
 ///   (the Floquet analysis without inflow states; Drees is refused, having no Floquet
 ///   counterpart).
-pub fn marched_regressive_lag_decay(name: &str, mu: f64, modes: usize, amplitudes: &[f64], march: &SimOptions) -> Result<MarchedDecay, String> {
+///
+/// `inflow_gradients`: the trim's Drees gradients held at these values
+/// ([`TrimProblem::inflow_gradients`]; `None`: Drees' formulas), so that the Floquet analysis
+/// can be taken about the orbit the march settles on ([`marched_inflow_gradients`]).
+pub fn marched_regressive_lag_decay(name: &str, mu: f64, modes: usize, amplitudes: &[f64], march: &SimOptions, inflow_gradients: Option<(f64, f64)>) -> Result<MarchedDecay, String> {
     let case = Case::resolve(name).map_err(|e| e.to_string())?;
     let mut problem = TrimProblem::new(&case, mu, 1.225, modes).map_err(|e| e.to_string())?;
+    problem.inflow_gradients = inflow_gradients;
     let options = NewtonOptions { tolerance: 1e-9, ..NewtonOptions::default() };
     let trim = problem.solve(&options).map_err(|e| e.to_string())?;
     let dynamic_inflow = match march.inflow {
@@ -112,6 +117,28 @@ pub fn marched_regressive_lag_decay(name: &str, mu: f64, modes: usize, amplitude
         .collect::<Result<Vec<f64>, _>>()?;
     Ok(MarchedDecay { floquet: lag.real, rotating_frequency: lag.frequency_rotating_per_rev, marched })
 }
+
+/// The Drees gradients `(kx, ky)` of the Pitt-Peters harmonics the marching rotor (quasi-steady,
+/// `modes` modes) settles on from the trim of `name` at `mu`: `lambda_1c / lambda_0` and
+/// `lambda_1s / lambda_0` after [`ORBIT_REVOLUTIONS`], the trim then taken with those gradients
+/// and the march repeated, `passes` times in all (the fixed point of trim and march).
+pub fn marched_inflow_gradients(name: &str, mu: f64, modes: usize, passes: usize) -> Result<(f64, f64), String> {
+    let case = Case::resolve(name).map_err(|e| e.to_string())?;
+    let mut problem = TrimProblem::new(&case, mu, 1.225, modes).map_err(|e| e.to_string())?;
+    for _ in 0..passes {
+        let trim = problem.solve(&NewtonOptions::tools()).map_err(|e| e.to_string())?;
+        let mut rotor = Rotor::new(&case, &SimOptions { modes, ..SimOptions::default() }).map_err(|e| e.to_string())?;
+        rotor.start_from_trim(&trim).map_err(|e| e.to_string())?;
+        rotor.advance(ORBIT_REVOLUTIONS as f64 * TAU / rotor.omega()).map_err(|e| e.to_string())?;
+        let [lambda0, lambda1c, lambda1s] = rotor.outputs().inflow;
+        problem.inflow_gradients = Some((lambda1c / lambda0, lambda1s / lambda0));
+    }
+    problem.inflow_gradients.ok_or_else(|| "no pass of trim and march asked for".into())
+}
+
+/// Revolutions the marching rotor settles from the trim in [`marched_inflow_gradients`] (the
+/// inflow and flap transients decay at 11 1/s and faster).
+const ORBIT_REVOLUTIONS: usize = 20;
 
 /// The decay rate (1/s) of the regressive lag pattern of amplitude `a` and rotating frequency
 /// `nu` (per rev) in mode `mode` of each of the `blades`, added to `reference`, against
@@ -237,7 +264,9 @@ pub(super) fn markdown(data: &Data) -> String {
         "\nNonlinear time-domain check (issue 6): the marching rotor (`sim`, quasi-steady, Pitt-Peters, 5 deg step) from \
          the trim, perturbed by a regressive lag pattern at the Floquet frequency minus the unperturbed run, both models \
          with {MARCHED_MODES} modes (the march is not converged at 8; docs/stability.md says how, and how the two models \
-         differ; `cargo run --release --example march_vs_floquet` tabulates the mode counts):\n\n"
+         differ; `cargo run --release --example march_vs_floquet` tabulates the mode counts). The 2.2% at mu = 0.35 is \
+         the difference of the orbits (Drees' trim, the march's Pitt-Peters harmonics): about the march's own orbit the \
+         two agree within 0.85% (asserted in tests/stability_nonlinear.rs):\n\n"
     );
     for (blade, mu, check) in &data.marched_lag {
         match check {
