@@ -165,7 +165,7 @@ impl LinearizedBlade {
 }
 
 /// Rows of [`BladeMatrices::loads`].
-pub const LOAD_ROWS: usize = 3;
+const LOAD_ROWS: usize = 3;
 
 fn flat_len(n: usize) -> usize {
     2 * n * n + 2 * n + LOAD_ROWS * (2 * n + 2)
