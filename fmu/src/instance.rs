@@ -290,7 +290,7 @@ impl Instance {
         self.inputs = rotor.inputs().to_array();
         let c = &trim.controls;
         self.trim = [c.theta_75, c.theta_1c, c.theta_1s, c.theta_tail, c.alpha_s, c.phi_s];
-        let stability = RotorOptions { dynamic_inflow: options.inflow == InflowModel::PittPeters, ..RotorOptions::default() };
+        let stability = RotorOptions { inflow_states: [options.inflow == InflowModel::PittPeters; 3], ..RotorOptions::default() };
         let analysis = rotor_stability::analyse(&problem, &trim, &stability)
             .map_err(|e| Problem::error(format!("Floquet stability about the trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
         self.floquet = analysis.entries;

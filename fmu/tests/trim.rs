@@ -85,7 +85,7 @@ fn the_floquet_table_is_the_librarys_analysis_about_the_trim() {
     let (problem, trim) = library_trim();
     for (inflow, dynamic_inflow) in [(1, false), (2, true)] {
         let mut m = trimmed(inflow);
-        let want = rotor::analyse(&problem, &trim, &RotorOptions { dynamic_inflow, ..RotorOptions::default() }).unwrap().entries;
+        let want = rotor::analyse(&problem, &trim, &RotorOptions { inflow_states: [dynamic_inflow; 3], ..RotorOptions::default() }).unwrap().entries;
         assert!(!want.is_empty() && want.len() < FLOQUET_ENTRIES);
         for k in 0..FLOQUET_ENTRIES {
             let got = [0, 1, 2, 3].map(|f| m.real(floquet_vr(k, f)).unwrap());

@@ -100,7 +100,8 @@ pub fn run(args: &StabilityArgs) -> CommandResult {
         return Err(format!("--ct-sigma {v}: must be positive").into());
     }
     let cases: Vec<Case> = args.cases.iter().map(|c| Case::resolve(c)).collect::<Result<_, _>>()?;
-    let options = RotorOptions { dynamic_inflow: !args.no_dynamic_inflow, inflow_states: args.inflow_states.unwrap_or([true; 3]), ..RotorOptions::default() };
+    let inflow_states = if args.no_dynamic_inflow { [false; 3] } else { args.inflow_states.unwrap_or([true; 3]) };
+    let options = RotorOptions { inflow_states, ..RotorOptions::default() };
     let jobs: Vec<(&Case, f64)> = cases.iter().flat_map(|c| mus.iter().map(move |&mu| (c, mu))).collect();
     eprintln!("trimming and analysing {} points ...", jobs.len());
     let points: Vec<Point> = jobs.par_iter().map(|&(case, mu)| point(case, mu, args, &options)).collect();

@@ -35,11 +35,10 @@ use crate::trim::coupled::{TrimProblem, TrimSolution};
 pub struct RotorOptions {
     /// Azimuths per revolution at which the blade linearization is sampled.
     pub samples: usize,
-    /// Couple the 3-state Pitt-Peters inflow (otherwise the blades only).
-    pub dynamic_inflow: bool,
-    /// Which of the Pitt-Peters states `[lambda0, lambda1s, lambda1c]` are coupled when
-    /// `dynamic_inflow` (all by default); the others are left out, as if held at zero. A
-    /// diagnostic: which inflow harmonic a result comes from (docs/stability.md).
+    /// Which of the 3-state Pitt-Peters inflow's states `[lambda0, lambda1s, lambda1c]` are
+    /// coupled to the blades (all by default; none: the blades only); the others are left out,
+    /// as if held at zero. Some only: a diagnostic of which inflow harmonic a result comes from
+    /// (docs/stability.md).
     pub inflow_states: [bool; 3],
     /// The monodromy integration.
     pub floquet: FloquetOptions,
@@ -47,7 +46,7 @@ pub struct RotorOptions {
 
 impl Default for RotorOptions {
     fn default() -> Self {
-        Self { samples: 32, dynamic_inflow: true, inflow_states: [true; 3], floquet: FloquetOptions { segments: 1, initial_steps: 32, max_steps: 1 << 12, tolerance: 1e-6 } }
+        Self { samples: 32, inflow_states: [true; 3], floquet: FloquetOptions { segments: 1, initial_steps: 32, max_steps: 1 << 12, tolerance: 1e-6 } }
     }
 }
 
@@ -98,7 +97,7 @@ impl RotorStability {
 /// Stability of the trimmed rotor `problem` at its trim `trim`.
 pub fn analyse(problem: &TrimProblem, trim: &TrimSolution, options: &RotorOptions) -> Result<RotorStability, StabilityError> {
     let blade = LinearizedBlade::new(&problem.blade, &trim.operating, &trim.response, options.samples)?;
-    let inflow = if options.dynamic_inflow {
+    let inflow = if options.inflow_states.contains(&true) {
         let tip = problem.flight.omega * problem.blade.beam.radius;
         let ct = trim.mean_hub_loads.force.z / (problem.flight.density * std::f64::consts::PI * problem.blade.beam.radius.powi(2) * tip * tip);
         let lambda_free = match trim.operating.inflow {
@@ -106,7 +105,7 @@ pub fn analyse(problem: &TrimProblem, trim: &TrimSolution, options: &RotorOption
             crate::response::blade::InflowField::Uniform(l) => l - trim.induced_inflow,
         };
         let linearization = InflowLinearization::new(&PittPetersInput { ct, c_roll: 0.0, c_pitch: 0.0, mu: trim.operating.mu, lambda_free })?;
-        Some(linearization.keeping(options.inflow_states)).filter(|l| !l.states.is_empty())
+        Some(linearization.keeping(options.inflow_states))
     } else {
         None
     };

@@ -90,12 +90,12 @@ pub fn marched_regressive_lag_decay(name: &str, mu: f64, modes: usize, amplitude
     problem.inflow_gradients = inflow_gradients;
     let options = NewtonOptions { tolerance: 1e-9, ..NewtonOptions::default() };
     let trim = problem.solve(&options).map_err(|e| e.to_string())?;
-    let dynamic_inflow = match march.inflow {
+    let coupled = match march.inflow {
         InflowModel::PittPeters => true,
         InflowModel::Frozen => false,
         InflowModel::Drees => return Err("the nonlinear check marches Pitt-Peters or frozen inflow; Drees' has no Floquet counterpart".into()),
     };
-    let floquet = rotor::analyse(&problem, &trim, &RotorOptions { dynamic_inflow, ..RotorOptions::default() }).map_err(|e| e.to_string())?;
+    let floquet = rotor::analyse(&problem, &trim, &RotorOptions { inflow_states: [coupled; 3], ..RotorOptions::default() }).map_err(|e| e.to_string())?;
     let lag = floquet.find("regressive lag 1").ok_or("no regressive lag mode identified")?.clone();
     let lag_mode = problem.blade.modes.modes.iter().position(|m| m.label == ModeLabel::Lag && m.index == 1).ok_or("the blade has no lag mode")?;
     let base = SimOptions { modes, inflow: march.inflow, ..SimOptions::default() };
