@@ -74,6 +74,68 @@ def dymore_stations():
     return out
 
 
+def read_airfoils():
+    """(radius m, airfoil name) rows of SONATA's airfoil.dat."""
+    rows = []
+    for line in (DATA / "airfoil.dat").read_text().splitlines():
+        fields = line.split()
+        if fields and not fields[0].startswith("#"):
+            rows.append((float(fields[0]) / 1000.0, fields[1]))
+    return rows
+
+
+def airfoil_at(names, r):
+    """The airfoil of (radius, name) `names` at radius `r`: a row's, or that of the two rows
+    around it where they agree (a station inside a blend between two airfoils has none)."""
+    inboard = [n for x, n in names if x <= r][-1]
+    outboard = [n for x, n in names if x >= r][0]
+    if inboard != outboard:
+        raise ValueError(f"{r} m lies between {inboard} and {outboard}: no single airfoil there")
+    return inboard
+
+
+def interpolate(rows, r):
+    """The piecewise-linear value of (radius, value) `rows` at radius `r`, inside the rows."""
+    for (r0, v0), (r1, v1) in zip(rows, rows[1:]):
+        if r0 <= r <= r1:
+            return v0 + (v1 - v0) * (r - r0) / (r1 - r0)
+    raise ValueError(f"radius {r} m outside the table {rows[0][0]} to {rows[-1][0]} m")
+
+
+def spanwise_lines(array):
+    """`[rotor.spanwise]` and `[rotor.airfoils]`: SONATA's chord, quarter-line and airfoil tables
+    on the union of their stations (each linear between its own, so nothing is lost); the quarter
+    line's y (mm, + toward the leading edge) is the quarter chord ahead of the reference axis."""
+    chord = [(r, c / 1000.0) for r, c in read_table("chord.dat")]
+    quarter = [(r, y / 1000.0) for r, y in read_table("quarter_line.dat")]
+    names = read_airfoils()
+    stations = sorted({r for rows in (chord, quarter, names) for r, _ in rows})
+    airfoil = [airfoil_at(names, r) for r in stations]
+    lines = [
+        "",
+        "[rotor.spanwise]",
+        "# SONATA's chord.dat, quarter_line.dat (y) and airfoil.dat on the union of their stations.",
+        f"radius = {array(stations)}",
+        f"chord = {array([interpolate(chord, r) for r in stations])}",
+        f"quarter_chord_y = {array([interpolate(quarter, r) for r in stations])}",
+        "airfoil = [" + ", ".join(f'"{n}"' for n in airfoil) + "]",
+    ]
+    for name in sorted(set(airfoil)):
+        lines += [
+            "",
+            f"[rotor.airfoils.{name}]",
+            "# A stand-in polynomial (no public table here): docs/uh60a.md. A C81 table replaces it:",
+            '# type = "c81" and file = "<table>.c81", relative to this file.',
+            'type = "polynomial"',
+            "c0 = 0.0",
+            "c1 = 5.73",
+            "d0 = 0.008",
+            "d1 = 0.0",
+            "d2 = 0.3",
+        ]
+    return lines
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--stiffness", choices=["davis", "dymore"], default="dymore")
@@ -164,12 +226,11 @@ def main():
         "",
         "[rotor]",
         "blades = 4",
-        "chord = 0.53                    # m: SONATA's chord table (0.53-0.54 m) over the span",
+        "chord = 0.53                    # m: the reference chord of the published solidity",
         "root_cutout = 0.1492            # 1.22 m, SONATA's first aerodynamic station",
-        "# A stand-in for the SC1095 (no public table here): docs/uh60a.md.",
-        "airfoil = { c0 = 0.0, c1 = 5.73, d0 = 0.008, d1 = 0.0, d2 = 0.3 }",
         'stall = "naca0012"',
     ]
+    lines += spanwise_lines(array)
     Path(args.out).write_text("\n".join(lines) + "\n")
 
 

@@ -37,7 +37,7 @@ fn reads_and_interpolates_bilinearly() {
     let table = C81Table::parse(&sample(), "sample.c81").unwrap();
     assert_eq!(table.name, "TEST AIRFOIL");
     assert_eq!(table.drag.mach.len(), 10);
-    let airfoil = Airfoil::Table(table);
+    let airfoil = Airfoil::Table(std::sync::Arc::new(table));
     let c = |alpha_deg: f64, mach: f64| airfoil.coefficients(f64::to_radians(alpha_deg), mach, 0.95);
     // At grid points and in between (the data is bilinear, so interpolation is exact).
     for (a, m) in [(-10.0, 0.0), (10.0, 0.8), (5.0, 0.4), (-2.5, 0.2)] {

@@ -124,7 +124,7 @@ fn in_vacuum(beam: BeamModel) -> (ModalBlade, Operating) {
     let mut aero = SectionParameters::new(0.4, Airfoil::Polynomial(airless)).unwrap();
     aero.options.noncirculatory = false;
     let op = Operating { mu: 0.0, inflow: InflowField::Uniform(0.0), controls: PitchControls::default() };
-    (ModalBlade::new(beam, MODES, aero).unwrap(), op)
+    (ModalBlade::new(beam, MODES, |_| aero.clone()).unwrap(), op)
 }
 
 /// Isolated-blade Floquet analysis in vacuum about the blade's own static equilibrium, whose

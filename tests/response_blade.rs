@@ -15,9 +15,9 @@ fn baseline_blade() -> (ModalBlade, usize) {
     let rotor = case.rotor.clone().unwrap();
     let mut beam = BeamModel::from_case(&case).unwrap();
     beam.collective = 8f64.to_radians();
-    let mut aero = SectionParameters::new(rotor.chord, Airfoil::Polynomial(rotor.airfoil)).unwrap();
+    let mut aero = SectionParameters::new(rotor.chord, Airfoil::Polynomial(rotor.airfoil.unwrap())).unwrap();
     aero.options.root_cutout = rotor.root_cutout;
-    (ModalBlade::new(beam, 8, aero).unwrap(), rotor.blades)
+    (ModalBlade::new(beam, 8, |_| aero.clone()).unwrap(), rotor.blades)
 }
 
 fn hover() -> Operating {

@@ -17,7 +17,7 @@ fn hover_without_cyclic_gives_an_axisymmetric_correction() {
     let p = TrimProblem::from_case(&Case::resolve("baseline").unwrap(), 0.0, 1.225, 8).unwrap();
     let op = Operating { mu: 0.0, inflow: InflowField::Uniform(0.05), controls: PitchControls { theta_75: 0.15, ..Default::default() } };
     let response = solve_periodic(&p.blade().problem(&op), &FetOptions::default(), None).unwrap();
-    let params = LbParameters::new(p.blade().aero.chord, p.blade().aero.speed_of_sound, 5.73).unwrap();
+    let params = p.blade().stations().iter().map(|st| LbParameters::new(st.aero().chord, st.aero().speed_of_sound, 5.73).unwrap()).collect();
     let c = airload_correction(p.blade(), &op, &response, &UnsteadyModel::Attached(params));
     let size = c.size();
     // In steady flow the two models differ only by the suction-and-normal-force resolution of
@@ -60,9 +60,10 @@ fn without_separation_the_rotors_dynamic_stall_is_its_attached_flow() {
     let p = TrimProblem::from_case(&Case::resolve("baseline").unwrap(), 0.3, 1.225, 5).unwrap();
     let op = Operating { mu: 0.3, inflow: InflowField::Uniform(0.03), controls: PitchControls { theta_75: 0.12, theta_1c: 0.02, theta_1s: -0.06 } };
     let response = solve_periodic(&p.blade().problem(&op), &FetOptions::default(), None).unwrap();
-    let attached = p.rotor().unsteady().clone();
+    let attached = p.rotor().unsteady().to_vec();
     let never_separating: Vec<StallConstants> = StallTable::naca0012().sets().iter().map(|k| StallConstants { alpha1_deg: 1e4, s1_deg: 0.01, cn1: 1e6, ..*k }).collect();
-    let stall = DynamicStallParameters::over_attached(attached.clone(), &StallTable::new(never_separating).unwrap()).unwrap();
+    let table = StallTable::new(never_separating).unwrap();
+    let stall = attached.iter().map(|lb| DynamicStallParameters::over_attached(lb.clone(), &table).unwrap()).collect();
     let lb = airload_correction(p.blade(), &op, &response, &UnsteadyModel::Attached(attached));
     let ds = airload_correction(p.blade(), &op, &response, &UnsteadyModel::DynamicStall(stall));
     assert!(lb.size() > 1e-3, "the attached-flow correction is not trivial: {:.2e}", lb.size());

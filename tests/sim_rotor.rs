@@ -277,7 +277,7 @@ fn a_collective_step_shows_the_dynamic_inflow_lag_of_thrust() {
     let d_lambda = lambda_end - before.inflow[0];
     let t63 = history.iter().find(|h| h.2 - before.inflow[0] >= 0.632 * d_lambda).unwrap().0;
     let rotor_data = case.rotor.as_ref().unwrap();
-    let sigma_a = rotor_data.solidity(case.blade.radius) * rotor_data.airfoil.c1 * (1.0 - rotor_data.root_cutout.powi(2));
+    let sigma_a = rotor_data.solidity(case.blade.radius) * rotor_data.airfoil.unwrap().c1 * (1.0 - rotor_data.root_cutout.powi(2));
     let tau = flexrotor::inflow::pitt_peters::APPARENT_MASS[0] / (4.0 * lambda_end + sigma_a / 4.0) / omega;
     eprintln!("lambda0 reaches 63.2% of its change at {t63:.4} s; Pitt-Peters hover time constant {tau:.4} s");
     assert!(t63 >= tau && t63 <= 2.0 * tau, "63.2% time {t63:.4} s against tau {tau:.4} s");

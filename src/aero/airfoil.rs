@@ -7,6 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
+use std::sync::Arc;
 
 use super::c81::C81Table;
 
@@ -98,8 +99,27 @@ pub fn attached_weight(alpha: f64) -> f64 {
 pub enum Airfoil {
     /// Polynomial fit with Prandtl-Glauert compressibility on the lift slope.
     Polynomial(PolynomialAirfoil),
-    /// C81 table (angle of attack by Mach number); compressibility is in the data.
-    Table(C81Table),
+    /// C81 table (angle of attack by Mach number); compressibility is in the data. Shared, as
+    /// the stations of a blade take the same table.
+    Table(Arc<C81Table>),
+    /// Between two stations of different airfoils: the coefficients of both, blended linearly.
+    Blend {
+        /// The inboard station's airfoil.
+        inboard: Box<Airfoil>,
+        /// The outboard station's airfoil.
+        outboard: Box<Airfoil>,
+        /// The outboard airfoil's share, in (0, 1).
+        weight: f64,
+    },
+}
+
+/// The angles of attack (rad) and Mach numbers an airfoil table covers.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TableRange {
+    /// Smallest and largest angle of attack (rad).
+    pub alpha: (f64, f64),
+    /// Smallest and largest Mach number.
+    pub mach: (f64, f64),
 }
 
 impl Airfoil {
@@ -110,6 +130,52 @@ impl Airfoil {
         match self {
             Airfoil::Polynomial(p) => p.coefficients(alpha, super::prandtl_glauert_beta(mach, mach_cap)),
             Airfoil::Table(t) => t.coefficients(alpha, mach),
+            Airfoil::Blend { inboard, outboard, weight } => {
+                let (a, b) = (inboard.coefficients(alpha, mach, mach_cap), outboard.coefficients(alpha, mach, mach_cap));
+                let blend = |x: f64, y: f64| (1.0 - weight) * x + weight * y;
+                Coefficients { cl: blend(a.cl, b.cl), cd: blend(a.cd, b.cd), cm: blend(a.cm, b.cm) }
+            }
+        }
+    }
+
+    /// `inboard` and `outboard` blended with the outboard share `weight` (clamped to [0, 1]):
+    /// either airfoil alone at a share of 0 or 1, or where both are the same.
+    pub fn blend(inboard: &Airfoil, outboard: &Airfoil, weight: f64) -> Airfoil {
+        let weight = weight.clamp(0.0, 1.0);
+        if weight == 0.0 || inboard == outboard {
+            return inboard.clone();
+        }
+        if weight == 1.0 {
+            return outboard.clone();
+        }
+        Airfoil::Blend { inboard: Box::new(inboard.clone()), outboard: Box::new(outboard.clone()), weight }
+    }
+
+    /// The incompressible lift slope (1/rad): a polynomial's `c1`; for a table, the central
+    /// difference of `c_l` over +-2 deg about zero at the table's lowest Mach number `M_0`,
+    /// times `sqrt(1 - M_0^2)` (Prandtl-Glauert back to Mach 0); blended as the coefficients.
+    pub fn lift_slope(&self) -> f64 {
+        match self {
+            Airfoil::Polynomial(p) => p.c1,
+            Airfoil::Table(t) => {
+                let (h, mach) = (2f64.to_radians(), t.lift.mach[0]);
+                let slope = (t.lift.interpolate(h, mach) - t.lift.interpolate(-h, mach)) / (2.0 * h);
+                slope * super::prandtl_glauert_beta(mach, 1.0)
+            }
+            Airfoil::Blend { inboard, outboard, weight } => (1.0 - weight) * inboard.lift_slope() + weight * outboard.lift_slope(),
+        }
+    }
+
+    /// The ranges the airfoil's tables cover (the narrowest over a blend's tables); `None` for a
+    /// polynomial, which has no range.
+    pub fn table_range(&self) -> Option<TableRange> {
+        match self {
+            Airfoil::Polynomial(_) => None,
+            Airfoil::Table(t) => Some(t.range()),
+            Airfoil::Blend { inboard, outboard, .. } => match (inboard.table_range(), outboard.table_range()) {
+                (Some(a), Some(b)) => Some(TableRange { alpha: (a.alpha.0.max(b.alpha.0), a.alpha.1.min(b.alpha.1)), mach: (a.mach.0.max(b.mach.0), a.mach.1.min(b.mach.1)) }),
+                (a, b) => a.or(b),
+            },
         }
     }
 }

@@ -77,6 +77,14 @@ impl C81Table {
         Coefficients { cl: self.lift.interpolate(alpha, mach), cd: self.drag.interpolate(alpha, mach), cm: self.moment.interpolate(alpha, mach) }
     }
 
+    /// The angles of attack and Mach numbers all three tables cover.
+    pub fn range(&self) -> super::airfoil::TableRange {
+        let tables = [&self.lift, &self.drag, &self.moment];
+        let span =
+            |grid: fn(&CoefficientTable) -> &[f64]| tables.iter().map(|t| grid(t)).fold((f64::NEG_INFINITY, f64::INFINITY), |(lo, hi), g| (lo.max(g[0]), hi.min(g[g.len() - 1])));
+        super::airfoil::TableRange { alpha: span(|t| &t.alpha), mach: span(|t| &t.mach) }
+    }
+
     /// Parses C81 text; `source_name` labels the errors (e.g. the file name). A malformed table
     /// is an [`AeroError::C81`] naming the line.
     pub fn parse(text: &str, source_name: &str) -> Result<Self, AeroError> {

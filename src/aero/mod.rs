@@ -21,7 +21,7 @@ pub mod stall_fit;
 pub mod stall_source;
 pub mod theodorsen;
 
-pub use airfoil::{Airfoil, Coefficients, PolynomialAirfoil};
+pub use airfoil::{Airfoil, Coefficients, PolynomialAirfoil, TableRange};
 pub use c81::C81Table;
 pub use dynamic_stall::{DsContinuousState, DsDiscreteState, DsOutput, DynamicStallParameters};
 pub use leishman_beddoes::{IndicialCoefficients, LbContinuousState, LbDiscreteState, LbInput, LbOutput, LbParameters, UnsteadyCoefficients};

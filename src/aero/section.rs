@@ -30,6 +30,15 @@ pub enum TipLoss {
         /// Number of blades N_b.
         blades: u32,
     },
+    /// Prandtl's tip-loss factor times its root-loss factor `F_root = (2/pi) acos(exp(-f_root))`,
+    /// `f_root = (N_b/2)(r - r_root)/(r_root phi)`, the loss at the inner edge of the lifting
+    /// span (Moriarty & Hansen, *AeroDyn Theory Manual*, NREL/TP-500-36881, 2005, Sec. 4).
+    PrandtlTipAndRoot {
+        /// Number of blades N_b.
+        blades: u32,
+        /// The inner edge of the lifting span `r_root = x_root / R` (the root cutout).
+        root: f64,
+    },
 }
 
 /// The tip-loss model a rotor case names (`[rotor] tip_loss`); [`TipLoss`] with the blade count.
@@ -40,19 +49,25 @@ pub enum TipLossModel {
     None,
     /// Prandtl's tip-loss factor on the circulatory lift.
     Prandtl,
+    /// Prandtl's tip-loss and root-loss factors on the circulatory lift.
+    PrandtlTipAndRoot,
 }
 
 crate::named_option!(TipLossModel, "tip_loss", {
     None => ("none", "no tip loss"),
     Prandtl => ("prandtl", "Prandtl's tip-loss factor on the circulatory lift"),
+    PrandtlTipAndRoot => ("prandtl-tip-and-root", "Prandtl's tip-loss and root-loss factors on the circulatory lift, the root at the root cutout"),
 });
 
 impl TipLossModel {
-    /// The model for a rotor of `blades` blades.
-    pub fn for_blades(self, blades: usize) -> TipLoss {
+    /// The model for a rotor of `blades` blades whose lifting span starts at the root cutout
+    /// `root_cutout = x_root / R`.
+    pub fn for_rotor(self, blades: usize, root_cutout: f64) -> TipLoss {
+        let blades = blades as u32;
         match self {
             Self::None => TipLoss::None,
-            Self::Prandtl => TipLoss::Prandtl { blades: blades as u32 },
+            Self::Prandtl => TipLoss::Prandtl { blades },
+            Self::PrandtlTipAndRoot => TipLoss::PrandtlTipAndRoot { blades, root: root_cutout },
         }
     }
 }
@@ -251,20 +266,41 @@ fn noncirculatory(p: &SectionParameters, u: &SectionInput, b: f64, a: f64) -> (f
     (normal, moment)
 }
 
-/// Prandtl's tip-loss factor at the section (1 without tip loss).
+/// Prandtl's tip-loss factor at the section, times its root-loss factor where the model has
+/// one (1 without tip loss).
 pub(crate) fn tip_loss_factor(model: TipLoss, u: &SectionInput) -> f64 {
+    let phi = u.up.abs().atan2(u.ut.abs());
     match model {
         TipLoss::None => 1.0,
-        TipLoss::Prandtl { blades } => {
-            if u.r >= 1.0 {
-                return 0.0;
-            }
-            let phi = u.up.abs().atan2(u.ut.abs());
-            if u.r <= 0.0 || phi == 0.0 {
-                return 1.0;
-            }
-            let f = 0.5 * f64::from(blades) * (1.0 - u.r) / (u.r * phi);
-            (2.0 / PI) * (-f).exp().acos()
-        }
+        TipLoss::Prandtl { blades } => prandtl_tip(blades, u.r, phi),
+        TipLoss::PrandtlTipAndRoot { blades, root } => prandtl_tip(blades, u.r, phi) * prandtl_root(blades, root, u.r, phi),
     }
+}
+
+/// `(2/pi) acos(exp(-f))`, Prandtl's factor of the exponent `f`.
+fn prandtl(f: f64) -> f64 {
+    (2.0 / PI) * (-f).exp().acos()
+}
+
+/// Prandtl's tip-loss factor at `r` with inflow angle `phi` (rad) for `blades` blades.
+fn prandtl_tip(blades: u32, r: f64, phi: f64) -> f64 {
+    if r >= 1.0 {
+        return 0.0;
+    }
+    if r <= 0.0 || phi == 0.0 {
+        return 1.0;
+    }
+    prandtl(0.5 * f64::from(blades) * (1.0 - r) / (r * phi))
+}
+
+/// Prandtl's root-loss factor at `r` with inflow angle `phi` (rad) for `blades` blades whose
+/// lifting span starts at `root`; no loss for a span from the axis.
+fn prandtl_root(blades: u32, root: f64, r: f64, phi: f64) -> f64 {
+    if root <= 0.0 || phi == 0.0 {
+        return 1.0;
+    }
+    if r <= root {
+        return 0.0;
+    }
+    prandtl(0.5 * f64::from(blades) * (r - root) / (root * phi))
 }

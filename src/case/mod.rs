@@ -6,6 +6,7 @@
 //! The format is documented in `docs/cases.md`.
 
 mod builtin;
+pub mod rotor;
 pub mod spanwise;
 mod spec;
 pub mod vehicle;
@@ -13,14 +14,17 @@ pub mod vehicle;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use crate::aero::{StallTable, stall_source};
+use std::sync::Arc;
+
+use crate::aero::{Airfoil, C81Table, StallTable, stall_source};
 use crate::section::laminate::PlyMaterial;
 use crate::section::{Section, SectionMethod};
 
 pub use crate::section::BuiltSection;
 pub use builtin::{BUILTIN_CASES, BuiltinCase};
+pub use rotor::{AeroTable, AirfoilSpec, RotorSpec};
 pub use spanwise::{Pretwist, PropertyTable, SectionTable, SpanwiseTable};
-pub use spec::{BladeSpec, RootSpec, RotorSpec, SectionSpec};
+pub use spec::{BladeSpec, RootSpec, SectionSpec};
 pub use vehicle::Vehicle;
 
 /// Errors of the case layer; each names where the problem is.
@@ -144,6 +148,29 @@ impl Case {
         let Some(name) = self.rotor.as_ref().and_then(|r| r.stall.as_deref()) else { return Ok(None) };
         let (table, _) = stall_source::resolve(name, self.folder(), mach).map_err(|reason| self.invalid("rotor.stall", name, &reason))?;
         Ok(Some(table))
+    }
+
+    /// The rotor's named airfoils (`[rotor.airfoils]`), each C81 table read from its file
+    /// (relative to the case file); empty for a case without them.
+    pub fn rotor_airfoils(&self) -> Result<BTreeMap<String, Airfoil>, CaseError> {
+        let Some(rotor) = &self.rotor else { return Ok(BTreeMap::new()) };
+        rotor
+            .airfoils
+            .iter()
+            .map(|(name, spec)| {
+                let airfoil = match spec {
+                    AirfoilSpec::Polynomial(coefficients) => Airfoil::Polynomial(*coefficients),
+                    AirfoilSpec::C81 { file } => {
+                        let field = format!("rotor.airfoils.{name}.file");
+                        let path = self.folder().join(file);
+                        let text = std::fs::read_to_string(&path).map_err(|e| self.invalid(&field, file, &format!("cannot read {}: {e}", path.display())))?;
+                        let table = C81Table::parse(&text, &path.display().to_string()).map_err(|e| self.invalid(&field, file, &e.to_string()))?;
+                        Airfoil::Table(Arc::new(table))
+                    }
+                };
+                Ok((name.clone(), airfoil))
+            })
+            .collect()
     }
 
     /// The folder the case's files are read from: the case file's, or the working folder for a

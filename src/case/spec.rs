@@ -5,10 +5,10 @@ use std::collections::BTreeMap;
 use nalgebra::Matrix6;
 use serde::Deserialize;
 
+use super::rotor::RotorFile;
 use super::spanwise::{Pretwist, PropertiesFile, PropertyTable, TwistFile};
 use super::vehicle::Vehicle;
 use super::{BuiltSection, Case, CaseError};
-use crate::aero::{PolynomialAirfoil, TipLossModel};
 use crate::section::box_beam::{BoxWalls, HoopCondition, ThinWalledSection};
 use crate::section::inertia::{InertiaTarget, NonstructuralMass};
 use crate::section::laminate::{Laminate, PlyMaterial, SectionError};
@@ -27,63 +27,9 @@ pub(super) struct CaseFile {
     sections: BTreeMap<String, SectionSpec>,
     blade: BladeFile,
     #[serde(default)]
-    rotor: Option<RotorSpec>,
+    rotor: Option<RotorFile>,
     #[serde(default)]
     vehicle: Option<Vehicle>,
-}
-
-/// The rotor of a case: what the aerodynamics needs beyond the blade structure, SI.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RotorSpec {
-    /// Number of blades.
-    pub blades: usize,
-    /// Blade chord (m), uniform.
-    pub chord: f64,
-    /// Aerodynamic root cutout x_root / R.
-    pub root_cutout: f64,
-    /// Airfoil polynomial coefficients.
-    pub airfoil: PolynomialAirfoil,
-    /// Prandtl-Glauert compressibility in the quasi-steady strip theory (the default); `false`
-    /// evaluates the airfoil at Mach 0, a sensitivity switch (docs/aero.md).
-    #[serde(default = "compressible")]
-    pub compressibility: bool,
-    /// The section's dynamic-stall constants (`--aero dynamic-stall`): `naca0012` or a
-    /// constants file relative to the case file (docs/aero.md, section 5); none without the key.
-    #[serde(default)]
-    pub stall: Option<String>,
-    /// The tip-loss model of the strip theory, by name (`none`, the default, or `prandtl`).
-    #[serde(default, deserialize_with = "crate::names::deserialize_name")]
-    pub tip_loss: TipLossModel,
-}
-
-fn compressible() -> bool {
-    true
-}
-
-impl RotorSpec {
-    /// Solidity `N c / (pi R)`.
-    pub fn solidity(&self, radius: f64) -> f64 {
-        self.blades as f64 * self.chord / (std::f64::consts::PI * radius)
-    }
-
-    fn validate(&self, radius: f64) -> Result<(), FieldProblem> {
-        if !(1..=12).contains(&self.blades) {
-            return Err(problem("rotor.blades".into(), self.blades, "must be 1 to 12"));
-        }
-        if !(self.chord > 0.0 && self.chord < radius) {
-            return Err(problem("rotor.chord".into(), self.chord, "must be positive and below the radius"));
-        }
-        if !(0.0..1.0).contains(&self.root_cutout) {
-            return Err(problem("rotor.root_cutout".into(), self.root_cutout, "must lie in [0, 1)"));
-        }
-        let a = &self.airfoil;
-        positive("rotor.airfoil.c1".into(), a.c1)?;
-        for (key, v) in [("c0", a.c0), ("d0", a.d0), ("d1", a.d1), ("d2", a.d2), ("cm0", a.cm0), ("cm1", a.cm1)] {
-            finite(format!("rotor.airfoil.{key}"), v)?;
-        }
-        Ok(())
-    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -291,9 +237,7 @@ impl CaseFile {
             material.validate().map_err(|e| invalid(section_problem(&format!("materials.{name}"), e)))?;
         }
         let blade = self.blade.validate(&self.sections).map_err(invalid)?;
-        if let Some(rotor) = &self.rotor {
-            rotor.validate(blade.radius).map_err(invalid)?;
-        }
+        let rotor = self.rotor.map(|rotor| rotor.validate((blade.hub_length, blade.radius))).transpose().map_err(invalid)?;
         if let Some(vehicle) = &self.vehicle {
             vehicle.validate().map_err(|(field, value, reason)| invalid(problem(format!("vehicle.{field}"), value, reason)))?;
         }
@@ -304,7 +248,7 @@ impl CaseFile {
             materials: self.materials,
             sections: self.sections,
             blade,
-            rotor: self.rotor,
+            rotor,
             vehicle: self.vehicle,
         })
     }

@@ -12,6 +12,7 @@ use std::path::Path;
 use flexrotor::aero::AeroModel;
 use flexrotor::case::Case;
 use flexrotor::log::table::{CHANNELS, Channel, Group, Quantity, channels};
+use flexrotor::response::airfoil_range::table_excursions;
 use flexrotor::sweep::range::parse_values;
 use flexrotor::trim::coupled::{TrimError, TrimProblem, TrimSolution, TunnelTarget, WindTunnel};
 use flexrotor::trim::power::power_balance;
@@ -95,6 +96,9 @@ struct Entry {
     /// Every Newton iterate of a failed trim: residual norm, step, residual per equation.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     newton_history: Vec<HistoryRow>,
+    /// Where the trimmed rotor's stations leave their airfoil tables.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    warnings: Vec<String>,
     #[serde(flatten)]
     solution: Option<Trimmed>,
 }
@@ -240,7 +244,20 @@ fn failed(args: &TrimArgs, case: &Case, mu: f64, e: TrimError) -> Entry {
         _ => (BTreeMap::new(), Vec::new(), Vec::new()),
     };
     let iterations = residual_history.len();
-    Entry { case: case.name.clone(), mu, trim, aero, converged: false, iterations, error: Some(e.to_string()), residuals, residual_history, newton_history, solution: None }
+    Entry {
+        case: case.name.clone(),
+        mu,
+        trim,
+        aero,
+        converged: false,
+        iterations,
+        error: Some(e.to_string()),
+        residuals,
+        residual_history,
+        newton_history,
+        warnings: Vec::new(),
+        solution: None,
+    }
 }
 
 fn largest(v: &[f64]) -> f64 {
@@ -296,6 +313,7 @@ fn converged(args: &TrimArgs, case: &Case, mu: f64, problem: &TrimProblem, s: &T
         residuals,
         residual_history: s.history.iter().map(|h| largest(&h.residuals)).collect(),
         newton_history: Vec::new(),
+        warnings: table_excursions(blade, &s.operating, &s.response).iter().map(ToString::to_string).collect(),
         solution: Some(Trimmed { rotor_solutions: s.evaluations, airload_changes: s.airload_changes.clone(), results, power_w, hub_steady, hub_4_per_rev, histories }),
     }
 }
@@ -326,6 +344,9 @@ fn print_text(e: &Entry) {
         return;
     };
     println!("{title}");
+    for warning in &e.warnings {
+        println!("  warning: {warning}");
+    }
     println!("  residuals: {}", e.residuals.iter().map(|(n, v)| format!("{n} {v:+.1e}")).collect::<Vec<_>>().join(", "));
     let result = |name: &str| s.results.get(name).copied().unwrap_or(f64::NAN);
     println!("  {} iterations, {} rotor solutions, C_T/sigma {:.4}", e.iterations, s.rotor_solutions, result("trim.ct_sigma"));

@@ -40,11 +40,11 @@ pub fn airload_correction(blade: &ModalBlade, op: &Operating, response: &Periodi
     march_periodic(blade, model, &sampled, |station, k, unsteady| {
         if let Some((lb_input, _, coefficients)) = unsteady {
             let (qs, input) = &sampled[k][station];
-            values[station * SAMPLES + k] = correction_of(&blade.aero, input, qs, lb_input, coefficients);
+            values[station * SAMPLES + k] = correction_of(blade.stations()[station].aero(), input, qs, lb_input, coefficients);
         }
     });
     let reference = sampled.iter().flatten().map(|(l, _)| l.force.z.abs()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
-    AirloadCorrection::new(SAMPLES, values, reference, blade.aero.chord)
+    AirloadCorrection::new(SAMPLES, values, reference, blade.aero().chord)
 }
 
 /// The continuous states of `model` (length [`UnsteadyModel::states`]) of every station on the
@@ -142,14 +142,15 @@ fn march_periodic(
 ) {
     let dt = TAU / (SAMPLES as f64 * blade.beam.omega);
     for station in 0..blade.stations().len() {
+        let (aero, section) = (blade.stations()[station].aero(), model.section(station));
         let mut state: Option<SectionState> = None;
         for step in 0..REVOLUTIONS * SAMPLES {
             let k = step % SAMPLES;
             let last = step >= (REVOLUTIONS - 1) * SAMPLES;
-            match model_input(&blade.aero, &sampled[k][station].1) {
+            match model_input(aero, &sampled[k][station].1) {
                 Some(lb_input) => {
-                    let s = state.get_or_insert_with(|| model.steady(&lb_input));
-                    let coefficients = s.update(model, &lb_input, dt);
+                    let s = state.get_or_insert_with(|| section.steady(&lb_input));
+                    let coefficients = s.update(section, &lb_input, dt);
                     if last {
                         visit(station, k, Some((&lb_input, s, &coefficients)));
                     }

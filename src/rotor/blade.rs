@@ -157,6 +157,8 @@ pub struct Station {
     modal: Mat<f64>,
     /// The fields at the reference equilibrium.
     reference: KineticFields,
+    /// The aerodynamic section here.
+    aero: SectionParameters,
 }
 
 impl Station {
@@ -178,6 +180,11 @@ impl Station {
     /// Distance from the rotation axis (m).
     pub fn radius(&self) -> f64 {
         self.radius
+    }
+
+    /// The aerodynamic section here: chord, airfoil, reference-axis offset, air and options.
+    pub fn aero(&self) -> &SectionParameters {
+        &self.aero
     }
 
     /// Quadrature weight (m).
@@ -253,8 +260,9 @@ pub struct ModalBlade {
     modal_velocity: Vec<Mat<f64>>,
     /// The modal structural residual as a polynomial (see [`super::modal_residual`]).
     residual: ModalResidual,
-    /// Section aerodynamics (uniform chord and airfoil).
-    pub aero: SectionParameters,
+    /// The aerodynamic section at 0.75 R: the air, the strip-theory options and the chord that
+    /// scale the blade's loads (each station has its own section, [`Station::aero`]).
+    aero: SectionParameters,
     stations: Vec<Station>,
     /// A periodic correction added to the quasi-steady section loads of every station (the
     /// "delta airloads" of an unsteady model, [`super::unsteady`]); none by default.
@@ -263,8 +271,9 @@ pub struct ModalBlade {
 
 impl ModalBlade {
     /// The blade `beam` (its `collective` is the reference pitch and its `omega` the rotor
-    /// speed) reduced to `count` normal modes about its static equilibrium.
-    pub fn new(beam: BeamModel, count: usize, aero: SectionParameters) -> Result<Self, BeamError> {
+    /// speed) reduced to `count` normal modes about its static equilibrium, with the
+    /// aerodynamic section `aero(x)` at each station's radius `x` (m).
+    pub fn new(beam: BeamModel, count: usize, aero: impl Fn(f64) -> SectionParameters) -> Result<Self, BeamError> {
         let equilibrium = statics::solve_equilibrium(&beam, None)?.q;
         let modes = modes::normal_modes_about(&beam, &equilibrium, count)?;
         let n = equilibrium.len();
@@ -272,7 +281,8 @@ impl ModalBlade {
         let modal_mass = basis.transpose() * &modes.mass * &basis;
         let modal_velocity = velocity_expansion(&beam, &equilibrium, &basis);
         let residual = ModalResidual::new(&beam, &equilibrium, &basis);
-        let stations = stations(&beam, &equilibrium, &basis);
+        let stations = stations(&beam, &equilibrium, &basis, &aero);
+        let aero = aero(0.75 * beam.radius);
         let count = basis.ncols();
         let mass_inverse = modal_mass.partial_piv_lu().solve(Mat::<f64>::identity(count, count));
         let (load, mass_moments) = flap_inertia(&beam, &stations, n);
@@ -325,6 +335,12 @@ impl ModalBlade {
     /// `int m r dx` (kg m) and `int m r (r - x_hub) dx` (kg m^2) over the blade.
     pub fn mass_moments(&self) -> (f64, f64) {
         self.mass_moments
+    }
+
+    /// The aerodynamic section at 0.75 R: the air, the strip-theory options and the reference
+    /// chord (each station's own section is [`Station::aero`]).
+    pub fn aero(&self) -> &SectionParameters {
+        &self.aero
     }
 
     /// The aerodynamic stations, root to tip.
@@ -421,15 +437,24 @@ fn velocity_expansion(beam: &BeamModel, q0: &[f64], basis: &Mat<f64>) -> Vec<Mat
 }
 
 /// Element quadrature stations outboard of the hub, with their fields on the modes `basis`
-/// about the reference state `q0`.
-fn stations(beam: &BeamModel, q0: &[f64], basis: &Mat<f64>) -> Vec<Station> {
+/// about the reference state `q0` and their aerodynamic sections `aero(x)`.
+fn stations(beam: &BeamModel, q0: &[f64], basis: &Mat<f64>, aero: &impl Fn(f64) -> SectionParameters) -> Vec<Station> {
     let l = beam.element_length();
     (0..beam.elements())
         .flat_map(|e| {
             GAUSS_4.iter().enumerate().map(move |(k, &(xi, w))| {
                 let fields = element::kinetic_fields(xi * l, l);
                 let radius = beam.hub_length + (e as f64 + xi) * l;
-                let mut st = Station { index: e * GAUSS_4.len() + k, element: e, radius, weight: w * l, fields, modal: Mat::zeros(0, 0), reference: KineticFields::default() };
+                let mut st = Station {
+                    index: e * GAUSS_4.len() + k,
+                    element: e,
+                    radius,
+                    weight: w * l,
+                    fields,
+                    modal: Mat::zeros(0, 0),
+                    reference: KineticFields::default(),
+                    aero: aero(radius),
+                };
                 st.modal = st.fields_of(basis);
                 st.reference = st.values(q0);
                 st

@@ -210,7 +210,7 @@ impl ModalBlade {
     /// The aerodynamics of station `st` with kinematics `s` at azimuth `psi`.
     fn station_airloads(&self, st: &Station, op: &Operating, psi: f64, s: &StationState, correction: &mut Correction) -> StationAirloads {
         let input = self.section_input(st, op, psi, s);
-        let mut loads = quasi_steady_loads(&self.aero, &input);
+        let mut loads = quasi_steady_loads(st.aero(), &input);
         if let Some([fy, fz, m]) = correction(st, &input, &loads) {
             loads.force.y += fy;
             loads.force.z += fz;

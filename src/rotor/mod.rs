@@ -18,9 +18,11 @@ pub mod range;
 pub mod unsteady;
 
 use crate::aero::leishman_beddoes::LbParameters;
+use std::collections::BTreeMap;
+
 use crate::aero::{AeroModel, Airfoil, DynamicStallParameters, SectionParameters};
 use crate::beam::{BeamError, BeamModel, assembly};
-use crate::case::Case;
+use crate::case::{Case, CaseError, RotorSpec};
 use blade::ModalBlade;
 use unsteady::UnsteadyModel;
 
@@ -42,6 +44,9 @@ pub enum RotorError {
     /// The blade's finite element model or its modes could not be built.
     #[error(transparent)]
     Beam(#[from] BeamError),
+    /// A file the case names (an airfoil table) could not be read.
+    #[error(transparent)]
+    File(#[from] CaseError),
 }
 
 /// A rotor of identical blades, built once from a case at an air density and a mode count.
@@ -49,8 +54,8 @@ pub enum RotorError {
 pub struct RotorModel {
     name: String,
     blade: ModalBlade,
-    unsteady: LbParameters,
-    stall: Option<DynamicStallParameters>,
+    unsteady: Vec<LbParameters>,
+    stall: Option<Vec<DynamicStallParameters>>,
     blades: usize,
     solidity: f64,
 }
@@ -78,19 +83,38 @@ impl RotorModel {
             Some(vehicle) => vehicle.weight / thrust_scale,
             None => REFERENCE_LOADING * solidity,
         };
-        beam.collective = collective_guess(ct, solidity, rotor.airfoil.c1);
-        let mut aero = SectionParameters::new(rotor.chord, Airfoil::Polynomial(rotor.airfoil)).map_err(|e| bad(e.to_string()))?;
-        aero.air_density = density;
-        aero.options.root_cutout = rotor.root_cutout;
-        aero.options.compressibility = rotor.compressibility;
-        aero.options.tip_loss = rotor.tip_loss.for_blades(rotor.blades);
-        let unsteady = LbParameters::new(rotor.chord, aero.speed_of_sound, rotor.airfoil.c1).map_err(|e| bad(e.to_string()))?;
-        let mach = 0.75 * beam.omega * beam.radius / aero.speed_of_sound;
+        let library = case.rotor_airfoils()?;
+        let table_names = rotor.spanwise.as_ref().map(|t| t.airfoil_names()).unwrap_or_default();
+        if let Some(name) = table_names.iter().find(|name| !library.contains_key(**name)) {
+            return Err(bad(format!("rotor.spanwise.airfoil: no airfoil `{name}` in [rotor.airfoils]")));
+        }
+        let fallback = match (rotor.airfoil, table_names.is_empty()) {
+            (Some(polynomial), _) => Airfoil::Polynomial(polynomial),
+            (None, false) => library[table_names[0]].clone(),
+            (None, true) => return Err(bad("the rotor has no airfoil: give `[rotor] airfoil` or an airfoil column in `[rotor.spanwise]`".into())),
+        };
+        let mut base = SectionParameters::new(rotor.chord, fallback.clone()).map_err(|e| bad(e.to_string()))?;
+        base.air_density = density;
+        base.options.root_cutout = rotor.root_cutout;
+        base.options.compressibility = rotor.compressibility;
+        base.options.tip_loss = rotor.tip_loss.for_rotor(rotor.blades, rotor.root_cutout);
+        let section_at = |x: f64| spanwise_section(&base, rotor, (&library, &fallback), x);
+        let reference = section_at(0.75 * beam.radius);
+        beam.collective = collective_guess(ct, solidity, reference.airfoil.lift_slope());
+        let blade = ModalBlade::new(beam, modes, section_at)?;
+        let unsteady: Vec<LbParameters> = blade
+            .stations()
+            .iter()
+            .map(|st| LbParameters::new(st.aero().chord, st.aero().speed_of_sound, st.aero().airfoil.lift_slope()))
+            .collect::<Result<_, _>>()
+            .map_err(|e| bad(e.to_string()))?;
+        let mach = 0.75 * blade.beam.omega * blade.beam.radius / reference.speed_of_sound;
         let stall = match case.stall_table(mach).map_err(|e| bad(e.to_string()))? {
-            Some(table) => Some(DynamicStallParameters::over_attached(unsteady.clone(), &table).map_err(|e| bad(format!("rotor.stall: {e}")))?),
+            Some(table) => Some(
+                unsteady.iter().map(|lb| DynamicStallParameters::over_attached(lb.clone(), &table)).collect::<Result<Vec<_>, _>>().map_err(|e| bad(format!("rotor.stall: {e}")))?,
+            ),
             None => None,
         };
-        let blade = ModalBlade::new(beam, modes, aero)?;
         Ok(Self { name: case.name.clone(), blade, unsteady, stall, blades: rotor.blades, solidity })
     }
 
@@ -104,21 +128,21 @@ impl RotorModel {
         &self.blade
     }
 
-    /// The Leishman-Beddoes parameters of the blade section.
-    pub fn unsteady(&self) -> &LbParameters {
+    /// The Leishman-Beddoes parameters of each aerodynamic station's section, root to tip.
+    pub fn unsteady(&self) -> &[LbParameters] {
         &self.unsteady
     }
 
-    /// The dynamic-stall model of the blade section (its separated-flow constants over
-    /// [`Self::unsteady`]), if the case gives its constants.
-    pub fn stall(&self) -> Option<&DynamicStallParameters> {
-        self.stall.as_ref()
+    /// The dynamic-stall model of each station's section (the separated-flow constants over
+    /// [`Self::unsteady`]), if the case gives the constants.
+    pub fn stall(&self) -> Option<&[DynamicStallParameters]> {
+        self.stall.as_deref()
     }
 
     /// The unsteady section model of aerodynamics `aero` (none for quasi-steady); the error
     /// names the case and what is missing.
     pub fn unsteady_model(&self, aero: AeroModel) -> Result<Option<UnsteadyModel>, String> {
-        UnsteadyModel::of(aero, &self.unsteady, self.stall.as_ref()).map_err(|e| format!("{}: {e}", self.name))
+        UnsteadyModel::of(aero, &self.unsteady, self.stall.as_deref()).map_err(|e| format!("{}: {e}", self.name))
     }
 
     /// Number of blades.
@@ -133,7 +157,7 @@ impl RotorModel {
 
     /// Air density (kg/m^3).
     pub fn density(&self) -> f64 {
-        self.blade.aero.air_density
+        self.blade.aero().air_density
     }
 
     /// Rotor speed Omega (rad/s).
@@ -168,12 +192,27 @@ impl RotorModel {
         Ok(ct_over_sigma * self.solidity * self.thrust_scale())
     }
 
-    /// The lift slope of the section airfoil (1/rad).
+    /// The incompressible lift slope of the airfoil at 0.75 R (1/rad).
     pub fn lift_slope(&self) -> f64 {
-        match &self.blade.aero.airfoil {
-            Airfoil::Polynomial(p) => p.c1,
-            Airfoil::Table(_) => self.unsteady.lift_slope,
-        }
+        self.blade.aero().airfoil.lift_slope()
+    }
+}
+
+/// The aerodynamic section at radius `x` (m) of `rotor`: `base` (the air and the strip-theory
+/// options) with the spanwise table's chord, quarter-chord offset and blended airfoil there, the
+/// airfoils taken from `library` (which holds every name the table uses); without a table
+/// (column), the reference chord (the airfoil `fallback`).
+fn spanwise_section(base: &SectionParameters, rotor: &RotorSpec, (library, fallback): (&BTreeMap<String, Airfoil>, &Airfoil), x: f64) -> SectionParameters {
+    let table = rotor.spanwise.as_ref();
+    let airfoil = match table.and_then(|t| t.airfoils_at(x)) {
+        Some((inboard, outboard, weight)) => Airfoil::blend(&library[inboard], &library[outboard], weight),
+        None => fallback.clone(),
+    };
+    SectionParameters {
+        chord: table.and_then(|t| t.chord_at(x)).unwrap_or(rotor.chord),
+        axis_aft_of_quarter_chord: table.map_or(base.axis_aft_of_quarter_chord, |t| t.quarter_chord_y_at(x)),
+        airfoil,
+        ..base.clone()
     }
 }
 

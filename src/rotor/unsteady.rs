@@ -23,13 +23,23 @@ pub const MAX_STATES: usize = ds::STATES;
 /// Names of the dynamic-stall model's separated-flow states, after the eight lags `y<i>`.
 const SEPARATED_NAMES: [&str; 4] = ["cn_lagged", "separation", "cn_vortex", "vortex_time"];
 
-/// The unsteady section model the blade equations carry.
+/// The unsteady section model the blade equations carry: one model for the blade, with each
+/// aerodynamic station's parameters (its chord and lift slope), root to tip.
 #[derive(Clone, Debug, PartialEq)]
 pub enum UnsteadyModel {
     /// Leishman-Beddoes attached flow.
-    Attached(LbParameters),
+    Attached(Vec<LbParameters>),
     /// Beddoes-Leishman dynamic stall over the attached flow.
-    DynamicStall(DynamicStallParameters),
+    DynamicStall(Vec<DynamicStallParameters>),
+}
+
+/// One station's unsteady section model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SectionModel<'a> {
+    /// Leishman-Beddoes attached flow.
+    Attached(&'a LbParameters),
+    /// Beddoes-Leishman dynamic stall over the attached flow.
+    DynamicStall(&'a DynamicStallParameters),
 }
 
 /// One section's discrete state of either model.
@@ -42,15 +52,23 @@ pub enum SectionState {
 }
 
 impl UnsteadyModel {
-    /// The model of aerodynamics `aero` (none for quasi-steady), from the rotor's attached-flow
-    /// parameters and dynamic-stall model (if it has one); the error says what is missing.
-    pub fn of(aero: AeroModel, attached: &LbParameters, stall: Option<&DynamicStallParameters>) -> Result<Option<Self>, String> {
+    /// The model of aerodynamics `aero` (none for quasi-steady), from the stations' attached-flow
+    /// parameters and dynamic-stall models (if the rotor has them); the error says what is missing.
+    pub fn of(aero: AeroModel, attached: &[LbParameters], stall: Option<&[DynamicStallParameters]>) -> Result<Option<Self>, String> {
         match aero {
             AeroModel::QuasiSteady => Ok(None),
-            AeroModel::LeishmanBeddoes => Ok(Some(Self::Attached(attached.clone()))),
-            AeroModel::DynamicStall => stall.map(|p| Some(Self::DynamicStall(p.clone()))).ok_or_else(|| {
+            AeroModel::LeishmanBeddoes => Ok(Some(Self::Attached(attached.to_vec()))),
+            AeroModel::DynamicStall => stall.map(|p| Some(Self::DynamicStall(p.to_vec()))).ok_or_else(|| {
                 "`--aero dynamic-stall` needs the section's dynamic-stall constants: add `stall = \"naca0012\"` (or a constants file) to the case's [rotor] table".to_string()
             }),
+        }
+    }
+
+    /// The model of station `station`.
+    pub fn section(&self, station: usize) -> SectionModel<'_> {
+        match self {
+            Self::Attached(p) => SectionModel::Attached(&p[station]),
+            Self::DynamicStall(p) => SectionModel::DynamicStall(&p[station]),
         }
     }
 
@@ -66,7 +84,9 @@ impl UnsteadyModel {
     pub fn state_name(&self, i: usize) -> String {
         if i < lb::STATES { format!("y{i}") } else { SEPARATED_NAMES[i - lb::STATES].to_string() }
     }
+}
 
+impl SectionModel<'_> {
     /// The attached-flow parameters.
     pub fn attached(&self) -> &LbParameters {
         match self {
@@ -83,7 +103,8 @@ impl UnsteadyModel {
         }
     }
 
-    /// The discrete state of the continuous state `x` (length [`Self::states`]) at input `input`.
+    /// The discrete state of the continuous state `x` (length [`UnsteadyModel::states`]) at
+    /// input `input`.
     pub fn discrete(&self, input: &LbInput, x: &[f64]) -> SectionState {
         match self {
             Self::Attached(_) => SectionState::Attached(LbDiscreteState::from_continuous(input, &LbContinuousState(nalgebra::SVector::from_column_slice(x)))),
@@ -112,10 +133,10 @@ impl UnsteadyModel {
 impl SectionState {
     /// Advances one step of `dt` seconds to input `input` (first-order hold) and returns the
     /// coefficients there.
-    pub fn update(&mut self, model: &UnsteadyModel, input: &LbInput, dt: f64) -> UnsteadyCoefficients {
+    pub fn update(&mut self, model: SectionModel<'_>, input: &LbInput, dt: f64) -> UnsteadyCoefficients {
         match (self, model) {
-            (Self::Attached(s), UnsteadyModel::Attached(p)) => (&s.update(p, input, dt)).into(),
-            (Self::DynamicStall(s), UnsteadyModel::DynamicStall(p)) => (&s.update(p, input, dt)).into(),
+            (Self::Attached(s), SectionModel::Attached(p)) => (&s.update(p, input, dt)).into(),
+            (Self::DynamicStall(s), SectionModel::DynamicStall(p)) => (&s.update(p, input, dt)).into(),
             _ => unreachable!("a section state of one model advanced by the other"),
         }
     }

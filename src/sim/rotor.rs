@@ -495,11 +495,13 @@ impl Rotor {
         let Some(model) = &self.model.unsteady else { return Ok(()) };
         let now = self.section_inputs(x).map_err(|reason| SimError::Evaluation { time, reason })?;
         let (o, k) = (self.section_offset(), model.states());
+        let stations = self.model.blade.stations().len();
         for (j, (start, now)) in start.iter().zip(&now).enumerate() {
             let Some(now) = now else { continue };
-            let mut state = start.unwrap_or_else(|| model.steady(now));
+            let section = model.section(j % stations);
+            let mut state = start.unwrap_or_else(|| section.steady(now));
             if start.is_some() {
-                state.update(model, now, h);
+                state.update(section, now, h);
             }
             state.write_continuous(&mut x[o + k * j..o + k * (j + 1)]);
         }
@@ -516,8 +518,8 @@ impl Rotor {
         let mut outputs = BladeOutputs::default();
         for m in 0..self.model.blades {
             let psi_m = self.azimuth_of(psi, m);
-            let mut record = |_: &Station, input: &SectionInput, _: &SectionLoads| {
-                inputs.push(rotor_unsteady::model_input(&blade.aero, input));
+            let mut record = |st: &Station, input: &SectionInput, _: &SectionLoads| {
+                inputs.push(rotor_unsteady::model_input(st.aero(), input));
                 None
             };
             let inputs_m = BladeInputs { op: &op, psi: psi_m, hub_rate: self.hub_rate_along(psi_m) };
@@ -556,10 +558,10 @@ impl Rotor {
             let psi_m = self.azimuth_of(psi, m);
             let state = self.blade_state(x, m);
             let mut correction = |st: &Station, input: &SectionInput, loads: &SectionLoads| {
-                let unsteady = model.unsteady.as_ref()?;
+                let unsteady = model.unsteady.as_ref()?.section(st.index());
                 let j = m * stations + st.index();
                 let o = offset + k * j;
-                let now = rotor_unsteady::model_input(&blade.aero, input);
+                let now = rotor_unsteady::model_input(st.aero(), input);
                 let coefficients = match (mode, now) {
                     (SectionMode::Continuous, Some(now)) => Some(unsteady.continuous(&now, &x[o..o + k], &mut section_rates[o - offset..o - offset + k])),
                     (SectionMode::Continuous, None) => None,
@@ -574,7 +576,7 @@ impl Rotor {
                         })
                     }
                 };
-                Some(rotor_unsteady::correction_of(&blade.aero, input, loads, &now?, &coefficients?))
+                Some(rotor_unsteady::correction_of(st.aero(), input, loads, &now?, &coefficients?))
             };
             let inputs = BladeInputs { op: &op, psi: psi_m, hub_rate: self.hub_rate_along(psi_m) };
             blade.evaluate(&inputs, &state, &mut correction, Parts::ForcesAndRootLoads, outputs);

@@ -145,7 +145,7 @@ impl LinearizedBlade {
         let mass = basis.transpose() * &modes.mass * &basis;
         let sampler = Sampler::new(blade, op, &mean_beam, &q_bar, basis);
         let values: Vec<Vec<f64>> = (0..samples).map(|k| sampler.flattened(response, std::f64::consts::TAU * k as f64 / samples as f64)).collect();
-        Ok(Self { omega: blade.beam.omega, radius: blade.beam.radius, density: blade.aero.air_density, modes, mass, series: Trigonometric::new(&values), samples })
+        Ok(Self { omega: blade.beam.omega, radius: blade.beam.radius, density: blade.aero().air_density, modes, mass, series: Trigonometric::new(&values), samples })
     }
 
     /// Number of modes.

@@ -25,6 +25,9 @@ pub enum TrimError {
     /// The blade model could not be built.
     #[error(transparent)]
     Beam(#[from] crate::beam::BeamError),
+    /// A file the case names (an airfoil table) could not be read.
+    #[error(transparent)]
+    File(#[from] crate::case::CaseError),
     /// No trim: the Newton iteration did not converge, or a rotor response failed on the way;
     /// every iterate is kept.
     #[error("{}", describe_failure(equations, history, reason, condition))]
@@ -86,6 +89,7 @@ impl From<crate::rotor::RotorError> for TrimError {
         match e {
             crate::rotor::RotorError::Case { case, reason } => Self::Case { case, reason },
             crate::rotor::RotorError::Beam(e) => Self::Beam(e),
+            crate::rotor::RotorError::File(e) => Self::File(e),
         }
     }
 }

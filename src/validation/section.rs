@@ -137,7 +137,8 @@ fn inertia_table() -> Result<String, Box<dyn std::error::Error>> {
     let m0 = 0.135 * crate::units::SLUG / crate::units::FOOT;
     let rotor = case.rotor.as_ref().ok_or("the baseline case has no [rotor] table")?;
     // Lock number rho a c R^4 / I_b, I_b = m0 R^3 / 3 for a uniform blade from the axis.
-    let lock = 1.225 * rotor.airfoil.c1 * rotor.chord * r.powi(4) / (inertia.mass_per_length * r.powi(3) / 3.0);
+    let airfoil = rotor.airfoil.as_ref().ok_or("the baseline case has no uniform airfoil")?;
+    let lock = 1.225 * airfoil.c1 * rotor.chord * r.powi(4) / (inertia.mass_per_length * r.powi(3) / 3.0);
     let rows = [
         ("m0 (kg/m)", inertia.mass_per_length, m0),
         ("km1^2 / R^2", (inertia.km1 / r).powi(2), 0.0001),
