@@ -106,6 +106,9 @@ pub struct BeamModel {
     pub omega: f64,
     /// Root condition.
     pub root: RootCondition,
+    /// The pitch bearing's radius (m from the rotation axis): the control pitch (collective and
+    /// cyclic) turns the blade outboard of it ([`Self::control_share`]).
+    pub pitch_bearing: f64,
     /// Include the trapeze (tension-torsion) term with `k_A^2 = (EI_flap + EI_lag) / EA` (paper Eq. 1a).
     pub trapeze: bool,
 }
@@ -123,6 +126,7 @@ impl BeamModel {
             omega,
             root: RootCondition::Cantilever,
             trapeze: true,
+            pitch_bearing: hub_length,
         }
     }
 
@@ -152,6 +156,7 @@ impl BeamModel {
             omega: blade.omega,
             root,
             trapeze: true,
+            pitch_bearing: blade.pitch_bearing,
         };
         model.validate().map_err(|e| match e {
             BeamError::InvalidModel { field, value, reason } if case.blade.properties.is_some() && field.starts_with("sections[") => {
@@ -177,10 +182,23 @@ impl BeamModel {
         self.length() / self.elements().max(1) as f64
     }
 
-    /// Rigid pitch `theta_0` (rad) and its span rate (rad/m) at `x` from the elastic root.
+    /// Rigid pitch `theta_0` (rad) and its span rate (rad/m) at `x` from the elastic root, with
+    /// the control pitch `collective`.
     pub fn pitch(&self, x: f64) -> (f64, f64) {
-        let (twist, rate) = self.pretwist.at(self.hub_length + x, self.radius);
-        (self.collective + twist, rate)
+        let r = self.hub_length + x;
+        (self.rigid_pitch(r, self.collective), self.pretwist.at(r, self.radius).1)
+    }
+
+    /// The share of the control pitch that turns the section at radius `r` (m from the
+    /// rotation axis): 1 outboard of the pitch bearing, 0 inboard.
+    pub fn control_share(&self, r: f64) -> f64 {
+        if r >= self.pitch_bearing { 1.0 } else { 0.0 }
+    }
+
+    /// Rigid pitch (rad) of the section at radius `r` (m) under the control pitch `control`
+    /// (theta_75 plus cyclic): `control share(r) + tw(r) - tw(0.75 R)`.
+    pub fn rigid_pitch(&self, r: f64, control: f64) -> f64 {
+        control * self.control_share(r) + self.pretwist.at(r, self.radius).0
     }
 
     /// The section of element `element` at its Gauss point `point`.
@@ -231,6 +249,9 @@ impl BeamModel {
         }
         if !(self.hub_length >= 0.0 && self.radius > self.hub_length) {
             return bad("radius", self.radius, "must exceed hub_length >= 0");
+        }
+        if !(self.pitch_bearing >= self.hub_length && self.pitch_bearing < self.radius) {
+            return bad("pitch_bearing", self.pitch_bearing, "must lie in [hub_length, radius)");
         }
         for (name, v) in [("omega", self.omega), ("precone", self.precone), ("pretwist", self.pretwist.at(self.radius, self.radius).0), ("collective", self.collective)] {
             if !v.is_finite() {

@@ -53,6 +53,8 @@ struct BladeFile {
     properties: Option<PropertiesFile>,
     #[serde(default)]
     root: RootSpec,
+    #[serde(default)]
+    pitch_bearing: Option<f64>,
 }
 
 /// The blade (or test beam) of a case, SI, angles in radians.
@@ -73,6 +75,9 @@ pub struct BladeSpec {
     pub elements: usize,
     /// Section name of each element, root to tip; empty for a blade of spanwise tables.
     pub element_sections: Vec<String>,
+    /// The pitch bearing's radius (m from the rotation axis, at a node): the control pitch
+    /// turns the blade outboard of it; the elastic root unless given.
+    pub pitch_bearing: f64,
     /// The spanwise property table (`[blade.properties]`), if the blade is given by one.
     pub properties: Option<PropertyTable>,
     /// Root condition at the elastic root.
@@ -292,9 +297,11 @@ impl BladeFile {
             }
             None => (self.element_sections_by_name(sections)?, None),
         };
+        let pitch_bearing = self.pitch_bearing()?;
         Ok(BladeSpec {
             radius: self.radius,
             hub_length: self.hub_length,
+            pitch_bearing,
             precone: self.precone_deg.to_radians(),
             pretwist,
             omega: self.omega,
@@ -307,6 +314,21 @@ impl BladeFile {
 }
 
 impl BladeFile {
+    /// The pitch bearing's radius (m): the elastic root unless given, else a node of the
+    /// elements inboard of the tip, so that every element turns with the control pitch or
+    /// not as a whole.
+    fn pitch_bearing(&self) -> Result<f64, FieldProblem> {
+        let Some(r) = self.pitch_bearing else { return Ok(self.hub_length) };
+        let l = (self.radius - self.hub_length) / self.elements as f64;
+        let node = ((r - self.hub_length) / l).round();
+        let at_node = r.is_finite() && (0.0..self.elements as f64).contains(&node) && (self.hub_length + node * l - r).abs() <= 1e-9 * self.radius;
+        if !at_node {
+            let nodes = (0..self.elements).map(|k| format!("{:.6}", self.hub_length + k as f64 * l)).collect::<Vec<_>>().join(", ");
+            return Err(problem("blade.pitch_bearing".into(), r, format!("must be a node inboard of the tip, m from the rotation axis: one of {nodes}")));
+        }
+        Ok(self.hub_length + node * l)
+    }
+
     /// The section name of each element: `section` for all, or `element_sections` one by one,
     /// each defined under `[sections]`.
     fn element_sections_by_name(&self, sections: &BTreeMap<String, SectionSpec>) -> Result<Vec<String>, FieldProblem> {

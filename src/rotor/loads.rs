@@ -13,9 +13,12 @@
 
 use nalgebra::Vector3;
 
-use super::blade::{KineticFields, ModalBlade, Station};
+use super::blade::{KineticFields, ModalBlade, Operating, Station};
 use super::hub::BladeRootLoads;
 use crate::aero::SectionLoads;
+use crate::beam::assembly;
+use crate::beam::element::node_dof;
+use crate::loads::periodic::BladeState;
 
 impl ModalBlade {
     /// One station's share of the root loads (weighted, about the elastic root) with the
@@ -37,9 +40,10 @@ impl ModalBlade {
         let radius = st.radius() + x.axial;
         let a = Vector3::new(-2.0 * omega * x_t.lag - omega * omega * radius, 2.0 * omega * x_t.axial - omega * omega * x.lag, 0.0);
         let p = aero.force - m * a;
-        let theta = pitch + self.beam.pretwist.at(st.radius(), self.beam.radius).0 + x.twist;
+        let theta = self.beam.rigid_pitch(st.radius(), pitch) + x.twist;
         let (km1, km2) = (section.inertia.km1, section.inertia.km2);
-        let torsion = aero.moment - m * (km1 * km1 + km2 * km2) * omega * omega * pitch_psipsi - m * omega * omega * (km2 * km2 - km1 * km1) * theta.sin() * theta.cos();
+        let pitch_acceleration = self.beam.control_share(st.radius()) * pitch_psipsi;
+        let torsion = aero.moment - m * (km1 * km1 + km2 * km2) * omega * omega * pitch_acceleration - m * omega * omega * (km2 * km2 - km1 * km1) * theta.sin() * theta.cos();
         let arm = self.arm(st, x);
         let w = st.weight();
         let total = BladeRootLoads { force: w * p, moment: w * (arm.cross(&p) + Vector3::new(torsion, 0.0, 0.0)) };
@@ -56,6 +60,26 @@ impl ModalBlade {
         let p = -m * Vector3::new(x_tt.axial, x_tt.lag, x_tt.flap);
         let torsion = -m * (km1 * km1 + km2 * km2) * x_tt.twist;
         BladeRootLoads { force: st.weight() * p, moment: st.weight() * (self.arm(st, x).cross(&p) + Vector3::new(torsion, 0.0, 0.0)) }
+    }
+
+    /// The torsion moment (N m, + nose up, about the blade's x axis) that the blade outboard of
+    /// the pitch bearing puts on the bearing in state `state` at azimuth `psi`: the outboard
+    /// stations' share of the root loads moved from the elastic root to the bearing's deflected
+    /// position, `M_x - (v_b F_z - w_b F_y)`. With the bearing at the elastic root it is the
+    /// root torsion moment.
+    pub fn pitch_bearing_moment(&self, op: &Operating, state: &BladeState, psi: f64) -> f64 {
+        let stations = self.station_states_of(&state.q, &state.q_t);
+        let airloads = self.airloads(op, psi, &stations, &mut self.periodic_correction(psi));
+        let (pitch, _, pitch_psipsi) = op.controls.at(psi);
+        let outboard = self.stations().iter().zip(&stations).zip(&airloads).filter(|((st, _), _)| self.beam.control_share(st.radius()) == 1.0);
+        let loads = outboard.fold(BladeRootLoads::default(), |sum, ((st, s), air)| {
+            let (rest, _) = self.station_root_loads(st, (pitch, pitch_psipsi), &air.loads, &s.x, &s.x_t);
+            sum + rest + self.station_acceleration_root_loads(st, &s.x, &st.values(&state.q_tt))
+        });
+        let node = ((self.beam.pitch_bearing - self.beam.hub_length) / self.beam.element_length()).round() as usize;
+        let at = |dof| state.q[assembly::node_index(node, dof)];
+        let (v, w) = (at(node_dof::V), at(node_dof::W));
+        loads.moment.x - (v * loads.force.z - w * loads.force.y)
     }
 
     /// The deformed position of a station with fields `x` relative to the elastic root.
