@@ -41,8 +41,10 @@ fn relative(a: f64, b: f64) -> f64 {
 
 /// A bearing at the first interior node under the collective theta is, in hover, the blade
 /// pitched at its root with a twist table stepped down by theta inboard of that node: the same
-/// pitch at every section, structural and aerodynamic, so the same hub thrust and torque to
-/// round-off (at the reference pitch of the modes, which both blades share).
+/// pitch at every section, structural and aerodynamic, so the same hub thrust and torque (at
+/// the reference pitch of the modes, which both blades share) within the periodic solver's
+/// Newton tolerance, 1e-10 (`FetOptions::default`): the twist table's degrees round the step by
+/// an ulp, and the two solves stop at different iterates of that size.
 #[test]
 fn in_hover_a_pitch_bearing_is_a_step_of_the_twist() {
     let bearing = rotor(&baseline_with(&format!("pitch_bearing = {NODE_1}")).unwrap());
@@ -54,8 +56,13 @@ fn in_hover_a_pitch_bearing_is_a_step_of_the_twist() {
     let (a, b) = (hover(&bearing, theta), hover(&stepped, theta));
     let root = rotor(&Case::resolve("baseline").unwrap());
     let at_root = hover(&root, theta);
-    eprintln!("bearing at node 1 against the stepped twist: thrust {:.2e}, torque {:.2e}; against the bearing at the root: thrust {:+.3}", relative(a.0, b.0), relative(a.1, b.1), a.0 / at_root.0 - 1.0);
-    assert!(relative(a.0, b.0) < 1e-12 && relative(a.1, b.1) < 1e-12, "bearing {a:?}, stepped twist {b:?}");
+    eprintln!(
+        "bearing at node 1 against the stepped twist: thrust {:.2e}, torque {:.2e}; against the bearing at the root: thrust {:+.3}",
+        relative(a.0, b.0),
+        relative(a.1, b.1),
+        a.0 / at_root.0 - 1.0
+    );
+    assert!(relative(a.0, b.0) < 1e-10 && relative(a.1, b.1) < 1e-10, "bearing {a:?}, stepped twist {b:?}");
     assert!(relative(a.0, at_root.0) > 1e-3, "the inboard element without collective changes the thrust");
 }
 

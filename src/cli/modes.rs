@@ -2,11 +2,14 @@
 //! `flexrotor fan <case> --rpm A:B:STEP` (frequencies against rotor speed, tracked by MAC, with
 //! an SVG fan / Campbell diagram). Results on stdout, diagnostics on stderr.
 
+use std::path::Path;
+
 use flexrotor::beam::modes::{self, ModeSet};
 use flexrotor::beam::{BeamModel, ModeLabel};
 use flexrotor::case::Case;
 use flexrotor::sweep::range::parse_values;
 use flexrotor::units::{rad_per_s_to_rpm, rpm_to_rad_per_s};
+use flexrotor::validation::uh60a::FanComparison;
 use plotters::prelude::*;
 use serde::Serialize;
 
@@ -204,6 +207,44 @@ fn colour(label: ModeLabel) -> RGBColor {
         ModeLabel::Torsion => RGBColor(0, 150, 60),
         ModeLabel::Axial => RGBColor(120, 0, 160),
     }
+}
+
+/// Draw the UH-60A fan diagram of the validation document: our modes as lines, Bowen-Davies's
+/// digitized points as black markers (their labels are the digitizer's, which need not be ours
+/// where modes lie close), against the rotor speed in % of nominal, with the 1/rev, 2/rev, ...
+/// lines.
+pub fn draw_fan_comparison(c: &FanComparison, path: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    const PALETTE: [RGBColor; 7] =
+        [RGBColor(200, 60, 0), RGBColor(0, 90, 200), RGBColor(0, 150, 200), RGBColor(90, 0, 200), RGBColor(230, 150, 0), RGBColor(0, 150, 60), RGBColor(150, 0, 120)];
+    let x_max = 100.0 * c.fractions.iter().cloned().fold(1.0, f64::max);
+    let y_max = c.modes.iter().flat_map(|m| m.ours.iter().cloned().chain(m.reference.iter().map(|p| p.1))).filter(|f| f.is_finite()).fold(1.0, f64::max) * 1.05;
+    let root = SVGBackend::new(path, (900, 650)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption("UH-60A fan diagram: flexrotor (lines), Bowen-Davies (triangles)", ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..x_max, 0.0..y_max)?;
+    chart.configure_mesh().x_desc("rotor speed (% of nominal)").y_desc("frequency (Hz)").draw()?;
+    let per_rev = c.omega / std::f64::consts::TAU;
+    for n in 1..=((y_max / (per_rev * x_max / 100.0)).ceil() as usize).min(12) {
+        let end = (x_max, n as f64 * per_rev * x_max / 100.0);
+        chart.draw_series(LineSeries::new(vec![(0.0, 0.0), end], RGBColor(190, 190, 190).stroke_width(1)))?;
+        if end.1 < y_max {
+            chart.draw_series(std::iter::once(Text::new(format!("{n}/rev"), (x_max * 0.95, end.1 * 0.95), ("sans-serif", 12).into_font().color(&RGBColor(120, 120, 120)))))?;
+        }
+    }
+    for (m, colour) in c.modes.iter().zip(PALETTE.iter().cycle()) {
+        let style = colour.stroke_width(2);
+        let ours: Vec<(f64, f64)> = c.fractions.iter().zip(&m.ours).filter(|p| p.1.is_finite()).map(|(x, f)| (100.0 * x, *f)).collect();
+        chart.draw_series(LineSeries::new(ours, style))?.label(format!("{} {}", m.label.name(), m.index)).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+    }
+    let points = c.modes.iter().flat_map(|m| m.reference.iter().map(|&(x, f)| TriangleMarker::new((100.0 * x, f), 5, BLACK.filled())));
+    chart.draw_series(points)?.label("Bowen-Davies (digitized)").legend(|(x, y)| TriangleMarker::new((x + 10, y), 5, BLACK.filled()));
+    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).position(SeriesLabelPosition::UpperLeft).draw()?;
+    root.present()?;
+    Ok(())
 }
 
 /// Draw the fan (Campbell) diagram: tracked frequencies against rpm, with 1/rev, 2/rev, ...

@@ -55,6 +55,7 @@ pub fn run(args: &PaperArgs) -> CommandResult {
     })?;
     report += &timed(started, "validation document", || validation::document_from(&data))?.replacen("# Validation\n", "", 1);
     draw_stall_map(&args.out, &data)?;
+    draw_uh60a_fan(&args.out)?;
     write(&args.out.join("report.md"), &report)?;
     eprintln!("wrote {}", args.out.join("report.md").display());
     Ok(())
@@ -69,6 +70,15 @@ pub fn draw_stall_map(folder: &Path, data: &Data) -> CommandResult {
         super::stall_map::draw_stall_map(&path, &title, map)?;
         eprintln!("wrote {}", path.display());
     }
+    Ok(())
+}
+
+/// The UH-60A fan diagram of the validation document into `folder`
+/// ([`validation::uh60a::FAN_FILE`]).
+pub fn draw_uh60a_fan(folder: &Path) -> CommandResult {
+    let path = folder.join(validation::uh60a::FAN_FILE);
+    super::modes::draw_fan_comparison(&validation::uh60a::fan_comparison()?, &path)?;
+    eprintln!("wrote {}", path.display());
     Ok(())
 }
 

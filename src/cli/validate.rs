@@ -33,7 +33,9 @@ pub fn run(args: &ValidateArgs) -> CommandResult {
     write(&args.sweep_doc, &validation::readme::sweep_doc_from(&read(&args.sweep_doc)?)?)?;
     let data = validation::compute(&Settings::full());
     write(&args.out, &validation::document_from(&data)?)?;
-    super::paper::draw_stall_map(args.out.parent().unwrap_or(Path::new(".")), &data)?;
+    let folder = args.out.parent().unwrap_or(Path::new("."));
+    super::paper::draw_stall_map(folder, &data)?;
+    super::paper::draw_uh60a_fan(folder)?;
     write(&args.readme, &validation::readme::readme_from(&data, &readme, &performance)?)
 }
 

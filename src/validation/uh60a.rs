@@ -58,6 +58,60 @@ fn bowen_davies() -> Result<Vec<FanRow>, Box<dyn Error>> {
         .collect()
 }
 
+/// The fan figure of section 7, written beside the document by `flexrotor validate`.
+pub const FAN_FILE: &str = "fan_uh60a.svg";
+
+/// Speed fractions of the figure's curves: 0 to 110% of nominal by 5%.
+const FAN_STEPS: usize = 22;
+
+/// Our fan diagram of the UH-60A beside Bowen-Davies's digitized points.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FanComparison {
+    /// The nominal rotor speed (rad/s).
+    pub omega: f64,
+    /// Rotor speeds of our curves, fractions of nominal.
+    pub fractions: Vec<f64>,
+    /// One entry per mode Bowen-Davies digitized.
+    pub modes: Vec<FanMode>,
+}
+
+/// One mode of the [`FanComparison`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct FanMode {
+    /// Its dominant motion (as `modes` labels them).
+    pub label: ModeLabel,
+    /// Its index among the modes of that motion, from 1.
+    pub index: usize,
+    /// Our frequency (Hz) at each of the fractions, NaN where no mode has the label.
+    pub ours: Vec<f64>,
+    /// Bowen-Davies's points: speed fraction, frequency (Hz).
+    pub reference: Vec<(f64, f64)>,
+}
+
+/// The UH-60A fan diagram of the built-in case beside Bowen-Davies's: each mode labelled at
+/// rest and tracked from there by its shape ([`modes::sweep`]), so that a curve stays one mode
+/// where coupled modes trade their dominant motion (the labels are then those at rest, which
+/// near 20 Hz, where the fourth flap and first torsion modes lie close, need not be the
+/// digitizer's).
+pub fn fan_comparison() -> Result<FanComparison, Box<dyn Error>> {
+    let model = BeamModel::from_case(&Case::resolve("uh60a")?)?;
+    let fractions: Vec<f64> = (0..=FAN_STEPS).map(|k| 1.1 * k as f64 / FAN_STEPS as f64).collect();
+    let speeds: Vec<f64> = fractions.iter().map(|f| f * model.omega).collect();
+    let sets = modes::sweep(&model, &speeds, MODE_COUNT, false)?;
+    let reference = bowen_davies()?;
+    let modes = BOWEN_DAVIES_MODES
+        .iter()
+        .enumerate()
+        .map(|(k, &(_, label, index))| FanMode {
+            label,
+            index,
+            ours: sets.iter().map(|set| set.modes.iter().find(|m| m.label == label && m.index == index).map_or(f64::NAN, |m| m.frequency_hz())).collect(),
+            reference: reference.iter().map(|(x, f)| (*x, f[k])).collect(),
+        })
+        .collect();
+    Ok(FanComparison { omega: model.omega, fractions, modes })
+}
+
 /// Our frequency (Hz) of each of [`BOWEN_DAVIES_MODES`] at `fraction` of the nominal speed.
 fn ours(model: &BeamModel, fraction: f64) -> Result<[Option<f64>; 7], Box<dyn Error>> {
     let set = modes::normal_modes(&model.at_speed(fraction * model.omega), MODE_COUNT, false)?;
@@ -98,7 +152,8 @@ pub(super) fn markdown() -> Result<String, Box<dyn Error>> {
          Maryland model used more than which is physical (docs/uh60a.md). At rest Bowen-Davies has {:.2} Hz lag and {:.2} Hz flap where our free hinges \
          give 0: their model has a lag damper, and the digitized points at zero speed may not be exact. At full speed the second lag, third flap and first \
          torsion modes are close and strongly coupled, so which is which is a matter of labels there, and with Davis's EI the labels by dominant \
-         motion differ further from the digitizer's.\n\n",
+         motion differ further from the digitizer's.\n\n\
+         ![UH-60A fan diagram: our modes (lines, each labelled at rest and tracked by its shape) and Bowen-Davies's digitized points (markers)]({FAN_FILE})\n\n",
         ratio(crate::section::SectionStiffness::ei_flap),
         ratio(crate::section::SectionStiffness::ei_lag),
         worst_at_rest.0,
