@@ -533,3 +533,58 @@ fn spanwise_table_edits_never_panic_and_name_the_field() {
 fn modes_are_finite(beam: &BeamModel) -> bool {
     flexrotor::beam::modes::normal_modes(beam, 4, false).map_or(true, |set| set.modes.iter().all(|m| m.omega.is_finite()))
 }
+
+/// The blade of [`TABLE_CASE`] with a rotor of spanwise aerodynamic tables: five stations with
+/// a step, two named airfoils.
+fn rotor_table_case() -> String {
+    format!(
+        "{TABLE_CASE}\n[rotor]\nblades = 4\nchord = 0.3\nroot_cutout = 0.1\n\n\
+         [rotor.spanwise]\nradius = [0.25, 1.0, 3.0, 3.0, 5.0]\nchord = [0.35, 0.3, 0.3, 0.25, 0.2]\n\
+         quarter_chord_y = [0.0, 0.0, 0.0, -0.02, -0.05]\nairfoil = [\"root\", \"root\", \"root\", \"tip\", \"tip\"]\n\n\
+         [rotor.airfoils.root]\ntype = \"polynomial\"\nc0 = 0.0\nc1 = 5.73\nd0 = 0.01\nd1 = 0.0\nd2 = 0.2\n\n\
+         [rotor.airfoils.tip]\ntype = \"polynomial\"\nc0 = 0.1\nc1 = 6.0\nd0 = 0.008\nd1 = 0.0\nd2 = 0.3\n"
+    )
+}
+
+#[test]
+fn rotor_spanwise_table_edits_never_panic_and_name_the_field() {
+    use flexrotor::rotor::RotorModel;
+    let text = rotor_table_case();
+    let valid: toml::Value = toml::from_str(&text).unwrap();
+    RotorModel::from_case(&Case::from_toml(&text, ORIGIN).unwrap(), 1.225, 3).unwrap();
+    let columns: Vec<String> = valid["rotor"]["spanwise"].as_table().unwrap().keys().cloned().collect();
+    let edit = prop_oneof![
+        4 => (0..5usize, prop_oneof![odd_value(), "[a-z]{1,5}".prop_map(toml::Value::String)]).prop_map(|(i, v)| ColumnEdit::Value(i, v)),
+        1 => Just(ColumnEdit::Shorten),
+        1 => (0..5usize, 0..5usize).prop_map(|(i, j)| ColumnEdit::Swap(i, j)),
+        1 => Just(ColumnEdit::Delete),
+    ];
+    let strategy = prop::collection::vec((0..columns.len(), edit), 1..4);
+    fuzz("rotor spanwise tables (edited columns)", 1000, strategy, |edits| {
+        let mut doc = valid.clone();
+        for (c, e) in &edits {
+            let t = doc["rotor"]["spanwise"].as_table_mut().unwrap();
+            let Some(toml::Value::Array(a)) = t.get_mut(columns[*c].as_str()) else { continue };
+            match e {
+                ColumnEdit::Value(i, v) if *i < a.len() => a[*i] = v.clone(),
+                ColumnEdit::Shorten => {
+                    a.pop();
+                }
+                ColumnEdit::Swap(i, j) if *i < a.len() && *j < a.len() => a.swap(*i, *j),
+                ColumnEdit::Delete => {
+                    t.remove(columns[*c].as_str());
+                }
+                _ => {}
+            }
+        }
+        match Case::from_toml(&toml::to_string(&doc).unwrap(), ORIGIN) {
+            Ok(case) => {
+                if let Ok(rotor) = RotorModel::from_case(&case, 1.225, 3) {
+                    assert!(rotor.blade().stations().iter().all(|st| st.aero().chord > 0.0 && st.aero().chord.is_finite()), "an accepted table gave a bad chord");
+                }
+            }
+            Err(e) => check_rejection(&e),
+        }
+        Ok(())
+    });
+}
