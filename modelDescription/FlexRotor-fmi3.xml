@@ -80,6 +80,9 @@
     <Float64 name="airspeed" valueReference="105" causality="input" variability="continuous" description="flight speed, m/s" declaredType="Velocity" min="0" max="150" start="0"/>
     <Float64 name="p_hub" valueReference="106" causality="input" variability="continuous" description="hub roll rate, + right-handed about +x_H (aft): rolls the starboard side up, hub frame H, rad/s" declaredType="AngularVelocity" min="-5" max="5" start="0"/>
     <Float64 name="q_hub" valueReference="107" causality="input" variability="continuous" description="hub pitch rate, + right-handed about +y_H (starboard): pitches the nose up, hub frame H, rad/s" declaredType="AngularVelocity" min="-5" max="5" start="0"/>
+    <Float64 name="u_hub" valueReference="108" causality="input" variability="continuous" description="hub velocity, added to the airspeed's, + along +x_H (aft), hub frame H, m/s" declaredType="Velocity" min="-150" max="150" start="0"/>
+    <Float64 name="v_hub" valueReference="109" causality="input" variability="continuous" description="hub velocity, + along +y_H (starboard), hub frame H, m/s" declaredType="Velocity" min="-150" max="150" start="0"/>
+    <Float64 name="w_hub" valueReference="110" causality="input" variability="continuous" description="hub velocity, + along +z_H (up the shaft), hub frame H, m/s" declaredType="Velocity" min="-50" max="50" start="0"/>
     <Float64 name="hub.Fx" valueReference="200" causality="output" variability="continuous" initial="calculated" description="hub force along x_H, + aft, hub frame H, N" declaredType="Force"/>
     <Float64 name="hub.Fy" valueReference="201" causality="output" variability="continuous" initial="calculated" description="hub force along y_H, + starboard, hub frame H, N" declaredType="Force"/>
     <Float64 name="hub.Fz" valueReference="202" causality="output" variability="continuous" initial="calculated" description="hub force along z_H, + up (thrust), hub frame H, N" declaredType="Force"/>

@@ -123,7 +123,7 @@ fn in_vacuum(beam: BeamModel) -> (ModalBlade, Operating) {
     let airless = PolynomialAirfoil { c0: 0.0, c1: 0.0, d0: 0.0, d1: 0.0, d2: 0.0, cm0: 0.0, cm1: 0.0 };
     let mut aero = SectionParameters::new(0.4, Airfoil::Polynomial(airless)).unwrap();
     aero.options.noncirculatory = false;
-    let op = Operating { mu: 0.0, inflow: InflowField::Uniform(0.0), controls: PitchControls::default() };
+    let op = Operating { wind_azimuth: 0.0, mu: 0.0, inflow: InflowField::Uniform(0.0), controls: PitchControls::default() };
     (ModalBlade::new(beam, MODES, |_| aero.clone()).unwrap(), op)
 }
 

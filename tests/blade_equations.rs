@@ -35,7 +35,7 @@ fn operating(rotor: &RotorModel, p: &Point) -> Operating {
     let [lambda0, lambda1s, lambda1c] = p.inflow;
     let inflow = DreesInflow { free: 0.0, induced: lambda0, kx: lambda1c / lambda0, ky: lambda1s / lambda0 };
     let controls = PitchControls { theta_75: p.inputs.theta0, theta_1c: p.inputs.theta1c, theta_1s: p.inputs.theta1s };
-    Operating { mu: p.inputs.airspeed / rotor.tip_speed(), inflow: InflowField::Drees(inflow), controls }
+    Operating { wind_azimuth: 0.0, mu: p.inputs.airspeed / rotor.tip_speed(), inflow: InflowField::Drees(inflow), controls }
 }
 
 fn evaluate(blade: &ModalBlade, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], parts: Parts) -> BladeOutputs {

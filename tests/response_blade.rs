@@ -21,11 +21,16 @@ fn baseline_blade() -> (ModalBlade, usize) {
 }
 
 fn hover() -> Operating {
-    Operating { mu: 0.0, inflow: InflowField::Uniform(0.06), controls: PitchControls { theta_75: 8f64.to_radians(), ..Default::default() } }
+    Operating { wind_azimuth: 0.0, mu: 0.0, inflow: InflowField::Uniform(0.06), controls: PitchControls { theta_75: 8f64.to_radians(), ..Default::default() } }
 }
 
 fn forward() -> Operating {
-    Operating { mu: 0.35, inflow: InflowField::Uniform(0.03), controls: PitchControls { theta_75: 9f64.to_radians(), theta_1c: 2f64.to_radians(), theta_1s: -7f64.to_radians() } }
+    Operating {
+        wind_azimuth: 0.0,
+        mu: 0.35,
+        inflow: InflowField::Uniform(0.03),
+        controls: PitchControls { theta_75: 9f64.to_radians(), theta_1c: 2f64.to_radians(), theta_1s: -7f64.to_radians() },
+    }
 }
 
 fn solve(blade: &ModalBlade, op: &Operating) -> PeriodicResponse {

@@ -15,7 +15,7 @@ use flexrotor::trim::solver::NewtonOptions;
 #[test]
 fn hover_without_cyclic_gives_an_axisymmetric_correction() {
     let p = TrimProblem::from_case(&Case::resolve("baseline").unwrap(), 0.0, 1.225, 8).unwrap();
-    let op = Operating { mu: 0.0, inflow: InflowField::Uniform(0.05), controls: PitchControls { theta_75: 0.15, ..Default::default() } };
+    let op = Operating { wind_azimuth: 0.0, mu: 0.0, inflow: InflowField::Uniform(0.05), controls: PitchControls { theta_75: 0.15, ..Default::default() } };
     let response = solve_periodic(&p.blade().problem(&op), &FetOptions::default(), None).unwrap();
     let params = p.blade().stations().iter().map(|st| LbParameters::new(st.aero().chord, st.aero().speed_of_sound, 5.73).unwrap()).collect();
     let c = airload_correction(p.blade(), &op, &response, &UnsteadyModel::Attached(params));
@@ -58,7 +58,7 @@ fn leishman_beddoes_trim_converges_at_high_speed() {
 fn without_separation_the_rotors_dynamic_stall_is_its_attached_flow() {
     use flexrotor::aero::{DynamicStallParameters, StallConstants, StallTable};
     let p = TrimProblem::from_case(&Case::resolve("baseline").unwrap(), 0.3, 1.225, 5).unwrap();
-    let op = Operating { mu: 0.3, inflow: InflowField::Uniform(0.03), controls: PitchControls { theta_75: 0.12, theta_1c: 0.02, theta_1s: -0.06 } };
+    let op = Operating { wind_azimuth: 0.0, mu: 0.3, inflow: InflowField::Uniform(0.03), controls: PitchControls { theta_75: 0.12, theta_1c: 0.02, theta_1s: -0.06 } };
     let response = solve_periodic(&p.blade().problem(&op), &FetOptions::default(), None).unwrap();
     let attached = p.rotor().unsteady().to_vec();
     let never_separating: Vec<StallConstants> = StallTable::naca0012().sets().iter().map(|k| StallConstants { alpha1_deg: 1e4, s1_deg: 0.01, cn1: 1e6, ..*k }).collect();

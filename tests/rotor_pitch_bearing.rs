@@ -29,7 +29,7 @@ fn rotor(case: &Case) -> RotorModel {
 
 /// Hub thrust and torque (N, N m) in hover with the uniform inflow 0.05 at the collective `theta`.
 fn hover(rotor: &RotorModel, theta: f64) -> (f64, f64) {
-    let op = Operating { mu: 0.0, inflow: InflowField::Uniform(0.05), controls: PitchControls { theta_75: theta, ..Default::default() } };
+    let op = Operating { wind_azimuth: 0.0, mu: 0.0, inflow: InflowField::Uniform(0.05), controls: PitchControls { theta_75: theta, ..Default::default() } };
     let response = solve_periodic(&rotor.blade().problem(&op), &FetOptions::default(), None).unwrap();
     let hub = rotor.blade().hub_loads(&op, &response, rotor.blades(), 0.0);
     (hub.force.z, hub.moment.z)
@@ -74,7 +74,7 @@ fn sections_inboard_of_the_bearing_take_no_control_pitch() {
     let bearing = rotor(&baseline_with(&format!("pitch_bearing = {NODE_1}")).unwrap());
     let blade = bearing.blade();
     let controls = PitchControls { theta_75: 0.12, theta_1c: 0.02, theta_1s: -0.06 };
-    let op = Operating { mu: 0.3, inflow: InflowField::Uniform(0.03), controls };
+    let op = Operating { wind_azimuth: 0.0, mu: 0.3, inflow: InflowField::Uniform(0.03), controls };
     let n = blade.stations().len();
     let zero = vec![0.0; blade.state(&vec![0.0; blade.mode_count()]).len()];
     for psi in [0.0, 1.0, 2.5, 4.0] {

@@ -36,7 +36,7 @@ fn rotor(case: &Case) -> RotorModel {
 /// Hub thrust and torque (N, N m) of `rotor` at the collective [`THETA`], the advance ratio `mu`
 /// and the cyclic `theta_1s` (rad) with the uniform inflow [`LAMBDA`].
 fn thrust_and_torque(rotor: &RotorModel, mu: f64, theta_1s: f64) -> (f64, f64) {
-    let op = Operating { mu, inflow: InflowField::Uniform(LAMBDA), controls: PitchControls { theta_75: THETA, theta_1s, ..Default::default() } };
+    let op = Operating { wind_azimuth: 0.0, mu, inflow: InflowField::Uniform(LAMBDA), controls: PitchControls { theta_75: THETA, theta_1s, ..Default::default() } };
     let response = solve_periodic(&rotor.blade().problem(&op), &FetOptions::default(), None).unwrap();
     let hub = rotor.blade().hub_loads(&op, &response, rotor.blades(), 0.0);
     (hub.force.z, hub.moment.z)
@@ -107,7 +107,12 @@ fn a_c81_table_of_the_polynomial_is_the_polynomial() {
     let (a, b) = (thrust_and_torque(&by_table, 0.0, 0.0), thrust_and_torque(&by_polynomial, 0.0, 0.0));
     eprintln!("hover: thrust {:.3e}, torque {:.3e} relative", relative(a.0, b.0), relative(a.1, b.1));
     assert!(relative(a.0, b.0) < 1e-12 && relative(a.1, b.1) < 1e-12, "table {a:?}, polynomial {b:?}");
-    let op = |mu: f64, theta_1s: f64| Operating { mu, inflow: InflowField::Uniform(LAMBDA), controls: PitchControls { theta_75: THETA, theta_1s, ..Default::default() } };
+    let op = |mu: f64, theta_1s: f64| Operating {
+        wind_azimuth: 0.0,
+        mu,
+        inflow: InflowField::Uniform(LAMBDA),
+        controls: PitchControls { theta_75: THETA, theta_1s, ..Default::default() },
+    };
     let excursions = |op: &Operating| table_excursions(by_table.blade(), op, &solve_periodic(&by_table.blade().problem(op), &FetOptions::default(), None).unwrap());
     assert_eq!(excursions(&op(0.0, 0.0)), Vec::new(), "hover stays inside the table");
     let forward = excursions(&op(0.3, -0.06));

@@ -18,7 +18,7 @@ fn baseline_with(extra: &str) -> Result<Case, String> {
 
 /// The hover thrust (N) of the rotor of `case` at [`THETA`] with the uniform inflow [`LAMBDA`].
 fn hover_thrust(rotor: &RotorModel) -> f64 {
-    let op = Operating { mu: 0.0, inflow: InflowField::Uniform(LAMBDA), controls: PitchControls { theta_75: THETA, ..Default::default() } };
+    let op = Operating { wind_azimuth: 0.0, mu: 0.0, inflow: InflowField::Uniform(LAMBDA), controls: PitchControls { theta_75: THETA, ..Default::default() } };
     let response = solve_periodic(&rotor.blade().problem(&op), &FetOptions::default(), None).unwrap();
     rotor.blade().hub_loads(&op, &response, rotor.blades(), 0.0).force.z
 }
@@ -116,7 +116,7 @@ fn the_unsteady_correction_keeps_the_tip_loss() {
     use flexrotor::aero::AeroModel;
     use flexrotor::response::unsteady::airload_correction;
     let lossy = RotorModel::from_case(&baseline_with("tip_loss = \"prandtl\"").unwrap(), 1.225, 5).unwrap();
-    let op = Operating { mu: 0.0, inflow: InflowField::Uniform(LAMBDA), controls: PitchControls { theta_75: THETA, ..Default::default() } };
+    let op = Operating { wind_azimuth: 0.0, mu: 0.0, inflow: InflowField::Uniform(LAMBDA), controls: PitchControls { theta_75: THETA, ..Default::default() } };
     let response = solve_periodic(&lossy.blade().problem(&op), &FetOptions::default(), None).unwrap();
     let model = lossy.unsteady_model(AeroModel::LeishmanBeddoes).unwrap().unwrap();
     let size = airload_correction(lossy.blade(), &op, &response, &model).size();

@@ -244,8 +244,19 @@ pub static PARAMETERS: [Variable; 11] = [
 ];
 
 /// Start value and bounds `(start, min, max)` of each input, in `RotorInputs::FIELDS` order.
-const INPUT_RANGES: [(f64, f64, f64); RotorInputs::FIELDS.len()] =
-    [(8.0 * DEG, -0.5, 0.5), (0.0, -0.5, 0.5), (0.0, -0.5, 0.5), (0.0, -1.5, 1.5), (0.0, -1.5, 1.5), (0.0, 0.0, 150.0), (0.0, -5.0, 5.0), (0.0, -5.0, 5.0)];
+const INPUT_RANGES: [(f64, f64, f64); RotorInputs::FIELDS.len()] = [
+    (8.0 * DEG, -0.5, 0.5),
+    (0.0, -0.5, 0.5),
+    (0.0, -0.5, 0.5),
+    (0.0, -1.5, 1.5),
+    (0.0, -1.5, 1.5),
+    (0.0, 0.0, 150.0),
+    (0.0, -5.0, 5.0),
+    (0.0, -5.0, 5.0),
+    (0.0, -150.0, 150.0),
+    (0.0, -150.0, 150.0),
+    (0.0, -50.0, 50.0),
+];
 
 /// A table channel as an FMU variable: its name, unit and description with sign and frame.
 fn from_channel(c: &Channel, vr: u32, causality: Causality, variability: Variability, kind: Kind) -> Variable {

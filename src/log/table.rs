@@ -306,7 +306,7 @@ const AZIMUTH_SIGN: &str = "0 aft, + counter-clockwise seen from above";
 /// Every channel: the marching model's inputs (in `RotorInputs::FIELDS` order), hub loads,
 /// rotor performance, inflow states (in the state's order), blade response, the rotor azimuth
 /// and the trim results.
-pub static CHANNELS: [Channel; 36] = [
+pub static CHANNELS: [Channel; 39] = [
     channel(RotorInputs::FIELDS[0], Group::Input, Some("rad"), ("collective pitch at 0.75 R", "+ nose up", BLADE), Quantity::Input(0), FMU_LOG),
     channel(RotorInputs::FIELDS[1], Group::Input, Some("rad"), ("lateral cyclic pitch, the cos psi coefficient", "", ""), Quantity::Input(1), FMU_LOG),
     channel(RotorInputs::FIELDS[2], Group::Input, Some("rad"), ("longitudinal cyclic pitch, the sin psi coefficient", "", ""), Quantity::Input(2), FMU_LOG),
@@ -315,6 +315,9 @@ pub static CHANNELS: [Channel; 36] = [
     channel(RotorInputs::FIELDS[5], Group::Input, Some("m/s"), ("flight speed", "", ""), Quantity::Input(5), FMU_LOG),
     channel(RotorInputs::FIELDS[6], Group::Input, Some("rad/s"), ("hub roll rate", "+ right-handed about +x_H (aft): rolls the starboard side up", H), Quantity::Input(6), FMU_LOG),
     channel(RotorInputs::FIELDS[7], Group::Input, Some("rad/s"), ("hub pitch rate", "+ right-handed about +y_H (starboard): pitches the nose up", H), Quantity::Input(7), FMU_LOG),
+    channel(RotorInputs::FIELDS[8], Group::Input, Some("m/s"), ("hub velocity, added to the airspeed's", "+ along +x_H (aft)", H), Quantity::Input(8), FMU_LOG),
+    channel(RotorInputs::FIELDS[9], Group::Input, Some("m/s"), ("hub velocity", "+ along +y_H (starboard)", H), Quantity::Input(9), FMU_LOG),
+    channel(RotorInputs::FIELDS[10], Group::Input, Some("m/s"), ("hub velocity", "+ along +z_H (up the shaft)", H), Quantity::Input(10), FMU_LOG),
     channel("hub.Fx", Group::Hub, Some("N"), ("hub force along x_H", "+ aft", H), Quantity::HubForce(Axis::X), EVERY),
     channel("hub.Fy", Group::Hub, Some("N"), ("hub force along y_H", "+ starboard", H), Quantity::HubForce(Axis::Y), EVERY),
     channel("hub.Fz", Group::Hub, Some("N"), ("hub force along z_H", "+ up (thrust)", H), Quantity::HubForce(Axis::Z), EVERY),

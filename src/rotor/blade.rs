@@ -83,8 +83,11 @@ impl InflowField {
 /// The flight condition of one blade in the rotating frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Operating {
-    /// Advance ratio: in-plane free stream toward +x_H (aft) over Omega R.
+    /// Advance ratio: the in-plane free stream's speed over Omega R.
     pub mu: f64,
+    /// The azimuth the in-plane free stream blows toward (rad): 0 toward +x_H (aft), as in
+    /// forward flight; pi/2 toward +y_H (starboard), as in flight to port.
+    pub wind_azimuth: f64,
     /// The inflow.
     pub inflow: InflowField,
     /// The pitch controls.

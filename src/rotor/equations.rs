@@ -226,22 +226,23 @@ impl ModalBlade {
         let (omega, radius) = (self.beam.omega, self.beam.radius);
         let tip_speed = omega * radius;
         let r = st.radius() / radius;
-        let (sin_p, cos_p) = psi.sin_cos();
+        // The blade's azimuth from the in-plane free stream's direction.
+        let (sin_w, cos_w) = (psi - op.wind_azimuth).sin_cos();
         let slope = x.flap_slope + self.beam.precone;
         let (pitch, pitch_psi, pitch_psipsi) = op.controls.at(psi);
         let share = self.beam.control_share(st.radius());
         // The air's radial velocity past the section: the free stream's, and the section's own
         // (the lagged section sweeps radially through the air at -Omega v, plus u_t).
-        let radial = op.mu * tip_speed * cos_p + omega * x.lag - x_t.axial;
+        let radial = op.mu * tip_speed * cos_w + omega * x.lag - x_t.axial;
         SectionInput {
-            ut: omega * (st.radius() + x.axial) + op.mu * tip_speed * sin_p + x.lag_slope * radial + x_t.lag,
-            up: op.inflow.at(r, psi) * tip_speed + x_t.flap + op.mu * tip_speed * cos_p * self.beam.precone + x.flap_slope * radial,
-            ur: op.mu * tip_speed * cos_p,
+            ut: omega * (st.radius() + x.axial) + op.mu * tip_speed * sin_w + x.lag_slope * radial + x_t.lag,
+            up: op.inflow.at(r, psi) * tip_speed + x_t.flap + op.mu * tip_speed * cos_w * self.beam.precone + x.flap_slope * radial,
+            ur: op.mu * tip_speed * cos_w,
             theta: self.beam.rigid_pitch(st.radius(), pitch) + x.twist,
             theta_dot: omega * share * pitch_psi + x_t.twist,
             theta_ddot: omega * omega * share * pitch_psipsi,
-            ut_dot: op.mu * tip_speed * omega * cos_p,
-            up_dot: -op.mu * tip_speed * omega * sin_p * slope,
+            ut_dot: op.mu * tip_speed * omega * cos_w,
+            up_dot: -op.mu * tip_speed * omega * sin_w * slope,
             r,
         }
     }

@@ -87,8 +87,10 @@ impl Default for SimOptions {
     }
 }
 
-/// The inputs of the marching model (rad, m/s, rad/s).
+/// The inputs of the marching model (rad, m/s, rad/s); a log written without an input reads it
+/// as zero.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 pub struct RotorInputs {
     /// Collective pitch at 0.75 R (rad).
     pub theta0: f64,
@@ -106,20 +108,35 @@ pub struct RotorInputs {
     pub p_hub: f64,
     /// Hub pitch rate about +y_H (starboard), rad/s: + pitches the nose up.
     pub q_hub: f64,
+    /// Hub velocity along +x_H (aft), m/s, added to the airspeed's (docs/sim.md, "Hub motion").
+    pub u_hub: f64,
+    /// Hub velocity along +y_H (starboard), m/s.
+    pub v_hub: f64,
+    /// Hub velocity along +z_H (up the shaft), m/s.
+    pub w_hub: f64,
 }
 
 impl RotorInputs {
     /// The fields by name, in declaration order (the CSV columns and FMU variable names).
-    pub const FIELDS: [&'static str; 8] = ["theta0", "theta1c", "theta1s", "alpha_s", "phi_s", "airspeed", "p_hub", "q_hub"];
+    pub const FIELDS: [&'static str; 11] = ["theta0", "theta1c", "theta1s", "alpha_s", "phi_s", "airspeed", "p_hub", "q_hub", "u_hub", "v_hub", "w_hub"];
 
     /// The values in the order of [`Self::FIELDS`].
-    pub fn to_array(&self) -> [f64; 8] {
-        [self.theta0, self.theta1c, self.theta1s, self.alpha_s, self.phi_s, self.airspeed, self.p_hub, self.q_hub]
+    pub fn to_array(&self) -> [f64; 11] {
+        [self.theta0, self.theta1c, self.theta1s, self.alpha_s, self.phi_s, self.airspeed, self.p_hub, self.q_hub, self.u_hub, self.v_hub, self.w_hub]
     }
 
     /// From values in the order of [`Self::FIELDS`].
-    pub fn from_array(v: [f64; 8]) -> Self {
-        Self { theta0: v[0], theta1c: v[1], theta1s: v[2], alpha_s: v[3], phi_s: v[4], airspeed: v[5], p_hub: v[6], q_hub: v[7] }
+    pub fn from_array(v: [f64; 11]) -> Self {
+        Self { theta0: v[0], theta1c: v[1], theta1s: v[2], alpha_s: v[3], phi_s: v[4], airspeed: v[5], p_hub: v[6], q_hub: v[7], u_hub: v[8], v_hub: v[9], w_hub: v[10] }
+    }
+
+    /// The hub's velocity in frame H (m/s): `(u_hub, v_hub, w_hub)` plus the airspeed's,
+    /// `(-V cos alpha_s, 0, V sin alpha_s cos phi_s)` (flight toward -x_H with the shaft tilted
+    /// forward by alpha_s; the lateral in-plane part `V sin alpha_s sin phi_s`, second order in
+    /// the tilts, left out as the trim leaves it out).
+    pub fn hub_velocity(&self) -> [f64; 3] {
+        let v = self.airspeed;
+        [self.u_hub - v * self.alpha_s.cos(), self.v_hub, self.w_hub + v * self.alpha_s.sin() * self.phi_s.cos()]
     }
 }
 

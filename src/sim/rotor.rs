@@ -23,6 +23,8 @@ use crate::trim::coupled::TrimSolution;
 /// Mean induced inflow ratio a start from rest begins with: the Pitt-Peters mass flow needs
 /// flow through the disk, which the still air of a hovering rotor at rest does not give.
 const REST_INFLOW: f64 = 1e-3;
+/// The largest advance ratio the marching rotor takes (docs/sim.md, "Hub motion").
+const MAX_ADVANCE_RATIO: f64 = 0.5;
 
 /// What does not change while marching: the blade and the rotor's constants.
 struct Model {
@@ -160,6 +162,12 @@ impl Rotor {
         if inputs.alpha_s.cos() <= 0.0 {
             return Err(SimError::Input { field: "alpha_s", value: inputs.alpha_s, reason: "the shaft tilt must stay within +-90 deg" });
         }
+        let [u, v, _] = inputs.hub_velocity();
+        if u.hypot(v) > MAX_ADVANCE_RATIO * self.model.tip_speed() {
+            let field = if inputs.u_hub == 0.0 && inputs.v_hub == 0.0 { "airspeed" } else { "u_hub, v_hub" };
+            let reason = "the hub's in-plane speed must stay within the model's advance ratio 0.5 (docs/sim.md, \"Hub motion\")";
+            return Err(SimError::Input { field, value: u.hypot(v), reason });
+        }
         self.inputs = *inputs;
         Ok(())
     }
@@ -193,7 +201,7 @@ impl Rotor {
         }
         let c = &trim.controls;
         let airspeed = trim.operating.mu * self.model.tip_speed() / c.alpha_s.cos();
-        let inputs = RotorInputs { theta0: c.theta_75, theta1c: c.theta_1c, theta1s: c.theta_1s, alpha_s: c.alpha_s, phi_s: c.phi_s, airspeed, p_hub: 0.0, q_hub: 0.0 };
+        let inputs = RotorInputs { theta0: c.theta_75, theta1c: c.theta_1c, theta1s: c.theta_1s, alpha_s: c.alpha_s, phi_s: c.phi_s, airspeed, ..RotorInputs::default() };
         self.set_inputs(&inputs)?;
         self.time = 0.0;
         let omega = self.model.omega();
@@ -434,18 +442,17 @@ impl Rotor {
         PittPetersState { lambda0: x[i], lambda1s: x[i + 1], lambda1c: x[i + 2] }
     }
 
-    /// Advance ratio and free-stream inflow ratio of the inputs (as the trim: `mu = V cos
-    /// alpha_s / Omega R`, `lambda_free = V sin alpha_s cos phi_s / Omega R`).
-    fn free_stream(&self) -> (f64, f64) {
-        let v = self.inputs.airspeed / self.model.tip_speed();
-        (v * self.inputs.alpha_s.cos(), v * self.inputs.alpha_s.sin() * self.inputs.phi_s.cos())
+    /// The free stream of the inputs' hub velocity ([`RotorInputs::hub_velocity`]), the air's
+    /// velocity past the hub reversed.
+    fn free_stream(&self) -> FreeStream {
+        FreeStream::of(self.inputs.hub_velocity(), self.model.tip_speed())
     }
 
     /// The blade's flight condition: the inflow field over the disk as a Drees-form linear
     /// distribution about the mean induced inflow, with the hub rates' apparent inflow
     /// `r (p sin psi - q cos psi) / Omega` (docs/sim.md, "Hub rates").
     fn operating(&self, inflow: &PittPetersState) -> Result<Operating, String> {
-        let (mu, lambda_free) = self.free_stream();
+        let FreeStream { mu, lambda_free, wind_azimuth } = self.free_stream();
         let lambda0 = inflow.lambda0;
         if !(lambda0 > 0.0) {
             return Err(format!("mean induced inflow lambda0 = {lambda0} is not positive"));
@@ -454,14 +461,14 @@ impl Rotor {
         let (mut kx, mut ky) = match self.options.inflow {
             InflowModel::Drees => {
                 let d = DreesInflow::new(mu, lambda_free + lambda0, lambda0).map_err(|e| e.to_string())?;
-                (d.kx, d.ky)
+                rotate((d.kx, d.ky), wind_azimuth)
             }
             InflowModel::PittPeters | InflowModel::Frozen => (inflow.lambda1c / lambda0, inflow.lambda1s / lambda0),
         };
         kx -= self.inputs.q_hub / (omega * lambda0);
         ky += self.inputs.p_hub / (omega * lambda0);
         let controls = PitchControls { theta_75: self.inputs.theta0, theta_1c: self.inputs.theta1c, theta_1s: self.inputs.theta1s };
-        Ok(Operating { mu, inflow: InflowField::Drees(DreesInflow { free: lambda_free, induced: lambda0, kx, ky }), controls })
+        Ok(Operating { mu, wind_azimuth, inflow: InflowField::Drees(DreesInflow { free: lambda_free, induced: lambda0, kx, ky }), controls })
     }
 
     /// `p cos psi + q sin psi`: the hub angular velocity along the blade axis (rad/s).
@@ -604,14 +611,18 @@ impl Rotor {
     }
 
     /// `dlambda/dt`: Pitt-Peters driven by the aerodynamic thrust and moments at the hub
-    /// `aerodynamic`; Drees: the mean state alone, `M_0 dlambda0/dpsi = C_T - 2 V_T lambda0`
-    /// (momentum with apparent mass); frozen: zero.
+    /// `aerodynamic`, in the wind's axes (the moments and the harmonics turned by the wind
+    /// azimuth, the rates turned back); Drees: the mean state alone, `M_0 dlambda0/dpsi = C_T -
+    /// 2 V_T lambda0` (momentum with apparent mass); frozen: zero.
     fn inflow_rate(&self, inflow: &PittPetersState, aerodynamic: &HubLoads) -> Result<[f64; 3], String> {
         let hub = aerodynamic;
-        let (mu, lambda_free) = self.free_stream();
+        let FreeStream { mu, lambda_free, wind_azimuth } = self.free_stream();
         let scale = self.model.force_scale;
         let radius = self.model.blade.beam.radius;
-        let input = PittPetersInput { ct: hub.force.z / scale, c_roll: hub.moment.x / (scale * radius), c_pitch: hub.moment.y / (scale * radius), mu, lambda_free };
+        let (c_roll, c_pitch) = rotate((hub.moment.x / (scale * radius), hub.moment.y / (scale * radius)), -wind_azimuth);
+        let input = PittPetersInput { ct: hub.force.z / scale, c_roll, c_pitch, mu, lambda_free };
+        let (lambda1c, lambda1s) = rotate((inflow.lambda1c, inflow.lambda1s), -wind_azimuth);
+        let inflow = &PittPetersState { lambda1c, lambda1s, ..*inflow };
         let omega = self.model.omega();
         match self.options.inflow {
             InflowModel::Drees => {
@@ -620,9 +631,37 @@ impl Rotor {
             }
             InflowModel::PittPeters => {
                 let rate = pitt_peters::derivative(&input, inflow).map_err(|e| e.to_string())?;
-                Ok([omega * rate.lambda0, omega * rate.lambda1s, omega * rate.lambda1c])
+                let (rate_1c, rate_1s) = rotate((rate.lambda1c, rate.lambda1s), wind_azimuth);
+                Ok([omega * rate.lambda0, omega * rate_1s, omega * rate_1c])
             }
             InflowModel::Frozen => Ok([0.0; 3]),
         }
     }
+}
+
+/// The free stream over the disk, from the hub's velocity in frame H.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct FreeStream {
+    /// The in-plane speed over Omega R.
+    mu: f64,
+    /// The free stream's inflow ratio, + down through the disk.
+    lambda_free: f64,
+    /// The azimuth the in-plane free stream blows toward (rad, [`Operating::wind_azimuth`]).
+    wind_azimuth: f64,
+}
+
+impl FreeStream {
+    /// The free stream of hub velocity `velocity` (m/s, frame H) at tip speed `tip_speed`: the
+    /// air passes the hub at minus the hub's velocity. Zero wind azimuth without in-plane flow.
+    fn of([u, v, w]: [f64; 3], tip_speed: f64) -> Self {
+        let wind_azimuth = if u == 0.0 && v == 0.0 { 0.0 } else { (-v).atan2(-u) };
+        Self { mu: u.hypot(v) / tip_speed, lambda_free: w / tip_speed, wind_azimuth }
+    }
+}
+
+/// The pair `(c, s)` of cos psi and sin psi coefficients (or the x and y components of a
+/// vector) in axes turned by `angle` (rad) about +z_H: `(c cos a - s sin a, c sin a + s cos a)`.
+fn rotate((c, s): (f64, f64), angle: f64) -> (f64, f64) {
+    let (sin, cos) = angle.sin_cos();
+    (c * cos - s * sin, c * sin + s * cos)
 }

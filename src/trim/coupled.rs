@@ -258,7 +258,7 @@ impl TrimProblem {
         } else {
             InflowField::Uniform(lambda)
         };
-        Ok(Operating { mu, inflow, controls: PitchControls { theta_75: c.theta_75, theta_1c: c.theta_1c, theta_1s: c.theta_1s } })
+        Ok(Operating { mu, wind_azimuth: 0.0, inflow, controls: PitchControls { theta_75: c.theta_75, theta_1c: c.theta_1c, theta_1s: c.theta_1s } })
     }
 
     /// Hub loads averaged over a revolution from 12 azimuths (exact for the 0th harmonic of

@@ -39,7 +39,19 @@ pub fn step(k: usize) -> Step {
     let t = k as f64 * DT;
     let psi0 = OMEGA * t;
     let azimuths: Vec<f64> = (0..BLADES).map(|b| psi0 + b as f64 * std::f64::consts::TAU / BLADES as f64).collect();
-    let rotor = flexrotor::sim::RotorInputs { theta0: 0.1 + 0.01 * t, theta1c: 0.02, theta1s: -0.03, alpha_s: 0.05, phi_s: 0.0, airspeed: 50.0, p_hub: 0.0, q_hub: 0.001 * t };
+    let rotor = flexrotor::sim::RotorInputs {
+        theta0: 0.1 + 0.01 * t,
+        theta1c: 0.02,
+        theta1s: -0.03,
+        alpha_s: 0.05,
+        phi_s: 0.0,
+        airspeed: 50.0,
+        p_hub: 0.0,
+        q_hub: 0.001 * t,
+        u_hub: 0.0,
+        v_hub: 0.0,
+        w_hub: 0.0,
+    };
     let inputs = Inputs { rotor, omega: OMEGA };
     let loads = HubLoads { fx: 100.0 * (4.0 * psi0).sin(), fy: -50.0, fz: 20_000.0 + 300.0 * (4.0 * psi0).cos(), mx: 10.0, my: -20.0, mz: -3000.0 };
     let rotor = RotorState { ct: 0.0065, power: 3.0e5, torque: 7.5e3, inflow: Inflow { lambda0: 0.05, lambda1c: 0.01 * t, lambda1s: 0.0 } };
