@@ -275,7 +275,7 @@ impl Instance {
             }
         }
         let mut rotor = Rotor::new(&case, &options).map_err(sim_error("cannot build the rotor"))?;
-        self.mu = RotorInputs::from_array(self.inputs).airspeed / (case.blade.omega * case.blade.radius);
+        self.mu = in_plane_speed(&self.inputs) / (case.blade.omega * case.blade.radius);
         self.trim = vec![0.0; TRIM_RESULTS.len()];
         self.floquet.clear();
         if self.parameters.mode()? == Start::Trim {
@@ -289,13 +289,13 @@ impl Instance {
         Ok(())
     }
 
-    /// `trim` mode: the coupled trim at the initial airspeed, the rotor started on it, the
+    /// `trim` mode: the coupled trim at the initial in-plane hub speed, the rotor started on it, the
     /// trimmed controls as inputs, and the whole-rotor Floquet analysis about the trim (with
     /// the Pitt-Peters states when the inflow is Pitt-Peters).
     fn trim_and_analyse(&mut self, case: &flexrotor::case::Case, rotor: &mut Rotor) -> Result<(), Problem> {
         let options = self.parameters.sim_options()?;
-        let (airspeed, mu) = (RotorInputs::from_array(self.inputs).airspeed, self.mu);
-        let at = |e: &dyn std::fmt::Display| Problem::error(format!("trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}"));
+        let (speed, mu) = (in_plane_speed(&self.inputs), self.mu);
+        let at = |e: &dyn std::fmt::Display| Problem::error(format!("trim at the in-plane hub speed {speed} m/s of `airspeed`, `u_hub`, `v_hub` (mu = {mu:.4}): {e}"));
         let problem = TrimProblem::from_case(case, mu, options.density, options.modes).map_err(|e| at(&e))?;
         let trim = problem.solve(&NewtonOptions::tools()).map_err(|e| at(&e))?;
         rotor.start_from_trim(&trim).map_err(sim_error("starting from the trim"))?;
@@ -303,7 +303,7 @@ impl Instance {
         self.trim = TRIM_RESULTS.iter().map(|c| c.quantity.of_controls(&trim.controls).unwrap_or(0.0)).collect();
         let stability = RotorOptions { inflow_states: [options.inflow == InflowModel::PittPeters; 3], ..RotorOptions::default() };
         let analysis = rotor_stability::analyse(problem.rotor(), &trim, &stability)
-            .map_err(|e| Problem::error(format!("Floquet stability about the trim at `airspeed` = {airspeed} m/s (mu = {mu:.4}): {e}")))?;
+            .map_err(|e| Problem::error(format!("Floquet stability about the trim at the in-plane hub speed {speed} m/s (mu = {mu:.4}): {e}")))?;
         self.floquet = analysis.entries;
         Ok(())
     }
@@ -673,4 +673,11 @@ impl Instance {
 
 fn unknown(kind: &str, vr: u32) -> Problem {
     Problem::error(format!("value reference {vr} is not a {kind} variable of this FMU"))
+}
+
+/// The hub's in-plane speed (m/s) of the inputs `inputs` (in [`INPUTS`] order): the airspeed's
+/// and the hub velocity's ([`RotorInputs::hub_velocity`]).
+fn in_plane_speed(inputs: &[f64; RotorInputs::FIELDS.len()]) -> f64 {
+    let [u, v, _] = RotorInputs::from_array(*inputs).hub_velocity();
+    u.hypot(v)
 }

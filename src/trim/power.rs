@@ -19,8 +19,8 @@
 //! - parasite (propulsive) `P_p = -V F_W,x`: the rotor's force along the flight direction times
 //!   the speed (W: x aft; the helicopter flies toward -x_W);
 //! - pitch control `P_c = -N_b mean_psi M_x,bearing theta'_control`, the pitch links' work
-//!   (the torsion moment at the pitch bearing,
-//!   [`crate::rotor::blade::ModalBlade::pitch_bearing_moment`]);
+//!   (the torsion moment at the pitch bearing, `ModalBlade::pitch_bearing_moment` in
+//!   [`crate::loads::periodic`]);
 //! - lag damper `P_d = N_b mean_psi C (v_b')_t^2` at the root, the power the dampers dissipate.
 //!
 //! Then `-M_z Omega = P_i + P_0 + P_p - P_c + P_d`, the energy form of the rotor's power in
