@@ -258,7 +258,7 @@ fn unsteady_state_outputs_match(aero: flexrotor::aero::AeroModel) {
     m.setup_experiment(0.0).unwrap();
     m.enter_initialization().unwrap();
     m.exit_initialization().unwrap();
-    let inputs: Vec<f64> = (0..8).map(|i| m.real(vr::FIRST_INPUT + i).unwrap()).collect();
+    let inputs: Vec<f64> = (0..RotorInputs::FIELDS.len() as u32).map(|i| m.real(vr::FIRST_INPUT + i).unwrap()).collect();
     let case = flexrotor::case::Case::resolve("baseline").unwrap();
     let options = SimOptions { modes: 2, aero, azimuth_step: 5f64.to_radians(), ..SimOptions::default() };
     let mut rotor = Rotor::new(&case, &options).unwrap();
