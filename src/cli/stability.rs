@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 
 use flexrotor::aero::AeroModel;
 use flexrotor::case::Case;
+use flexrotor::response::airfoil_range::table_excursions;
 use flexrotor::sim::INFLOW_STATES;
 use flexrotor::stability::rotor::{self, EigenvalueEntry, RotorOptions};
 use flexrotor::sweep::range::parse_values;
@@ -68,6 +69,9 @@ struct Point {
     regressive_lag_decay: Option<f64>,
     /// Why the point has no result.
     error: Option<String>,
+    /// Where the trimmed rotor's stations leave their airfoil tables.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    warnings: Vec<String>,
     eigenvalues: Vec<EigenvalueEntry>,
 }
 
@@ -131,21 +135,22 @@ pub fn run(args: &StabilityArgs) -> CommandResult {
 }
 
 fn point(case: &Case, mu: f64, args: &StabilityArgs, options: &RotorOptions) -> Point {
-    let result = (|| -> Result<Vec<EigenvalueEntry>, Box<dyn std::error::Error + Send + Sync>> {
+    let result = (|| -> Result<(Vec<EigenvalueEntry>, Vec<String>), Box<dyn std::error::Error + Send + Sync>> {
         let mut problem = TrimProblem::from_case(case, mu, args.density, args.modes)?;
         if let Some(ct_sigma) = args.ct_sigma {
             problem.set_thrust_over_solidity(ct_sigma)?;
         }
         problem.set_aero(args.aero)?;
         let trim = problem.solve(&NewtonOptions::tools())?;
-        Ok(rotor::analyse(problem.rotor(), &trim, options)?.entries)
+        let warnings = table_excursions(&trim.blade, &trim.operating, &trim.response).iter().map(ToString::to_string).collect();
+        Ok((rotor::analyse(problem.rotor(), &trim, options)?.entries, warnings))
     })();
     match result {
-        Ok(eigenvalues) => {
+        Ok((eigenvalues, warnings)) => {
             let regressive_lag_decay = eigenvalues.iter().find(|e| e.label == "regressive lag 1").map(|e| -e.real);
-            Point { case: case.name.clone(), mu, regressive_lag_decay, error: None, eigenvalues }
+            Point { case: case.name.clone(), mu, regressive_lag_decay, error: None, warnings, eigenvalues }
         }
-        Err(e) => Point { case: case.name.clone(), mu, regressive_lag_decay: None, error: Some(e.to_string()), eigenvalues: Vec::new() },
+        Err(e) => Point { case: case.name.clone(), mu, regressive_lag_decay: None, error: Some(e.to_string()), warnings: Vec::new(), eigenvalues: Vec::new() },
     }
 }
 
@@ -154,6 +159,9 @@ fn print_point(p: &Point) {
     if let Some(e) = &p.error {
         println!("  no result: {e}");
         return;
+    }
+    for warning in &p.warnings {
+        println!("  warning: {warning}");
     }
     println!("  {:<26} {:>10} {:>10} {:>9} {:>9} {:>9} {:>8}", "mode", "real 1/s", "imag 1/s", "f (Hz)", "rot /rev", "decay/rev", "zeta");
     for e in &p.eigenvalues {
