@@ -184,7 +184,7 @@ fn strip_thrust(rotor: &RotorModel, shape: impl Fn(f64) -> (f64, f64)) -> f64 {
 /// A rigid blade tapered 2:1 from the elastic root to the tip, its airfoil blended from the
 /// baseline's lift slope to a lower one, takes the strip-theory thrust of its chord and lift
 /// slope interpolated linearly: the ratio of its hover thrust to the uniform blade's within 1e-5
-/// of the strip sums' ratio (a change of about 40%).
+/// of the strip sums' ratio.
 #[test]
 fn a_tapered_blade_of_blended_airfoils_takes_the_strip_theory_thrust() {
     let tables = format!(

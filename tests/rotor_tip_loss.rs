@@ -82,8 +82,8 @@ fn prandtl_tip_loss_takes_the_closed_form_share_of_the_hover_thrust() {
 /// blade's 4-point Gauss rule cannot integrate it as the midpoint rule on 20,000 intervals
 /// does; so the closed form is summed over the blade's own stations. Of the hover thrust with
 /// tip loss, the root loss's share (inboard the lift is negative at this collective and inflow,
-/// so the loss raises the thrust) is the closed form's within a tenth of the share, as the
-/// tip check's 0.005 is of its share of 0.07.
+/// so the loss raises the thrust) is the closed form's within a tenth of the share, about the
+/// tip check's tolerance relative to its share.
 #[test]
 fn prandtl_root_loss_takes_the_closed_form_share_of_the_hover_thrust() {
     let tip = RotorModel::from_case(&baseline_with("tip_loss = \"prandtl\"").unwrap(), 1.225, 5).unwrap();

@@ -5,8 +5,6 @@
 //! The station-level force summation is [`crate::rotor::loads`].
 
 use super::harmonics::{HubHarmonics, hub_harmonics_of};
-use crate::beam::assembly;
-use crate::beam::element::node_dof;
 use crate::response::fet::{PeriodicResponse, SecondOrderSystem};
 use crate::rotor::blade::{KineticFields, ModalBlade, Operating};
 use crate::rotor::hub::{self, BladeRootLoads, HubLoads};
@@ -52,26 +50,6 @@ impl ModalBlade {
         let (rest, _) = self.root_loads_without_accelerations(op, psi, &stations, &airloads);
         let accelerations: Vec<KineticFields> = self.stations().iter().map(|st| st.values(&state.q_tt)).collect();
         rest + self.acceleration_root_loads(&stations, &accelerations)
-    }
-
-    /// The torsion moment (N m, + nose up, about the blade's x axis) that the blade outboard of
-    /// the pitch bearing puts on the bearing in state `state` at azimuth `psi`: the outboard
-    /// stations' share of the root loads moved from the elastic root to the bearing's deflected
-    /// position, `M_x - (v_b F_z - w_b F_y)`. With the bearing at the elastic root it is the
-    /// root torsion moment.
-    pub fn pitch_bearing_moment(&self, op: &Operating, state: &BladeState, psi: f64) -> f64 {
-        let stations = self.station_states_of(&state.q, &state.q_t);
-        let airloads = self.airloads(op, psi, &stations, &mut self.periodic_correction(psi));
-        let (pitch, _, pitch_psipsi) = op.controls.at(psi);
-        let outboard = self.stations().iter().zip(&stations).zip(&airloads).filter(|((st, _), _)| self.beam.control_share(st.radius()) == 1.0);
-        let loads = outboard.fold(BladeRootLoads::default(), |sum, ((st, s), air)| {
-            let (rest, _) = self.station_root_loads(st, (pitch, pitch_psipsi), &air.loads, &s.x, &s.x_t);
-            sum + rest + self.station_acceleration_root_loads(st, &s.x, &st.values(&state.q_tt))
-        });
-        let node = ((self.beam.pitch_bearing - self.beam.hub_length) / self.beam.element_length()).round() as usize;
-        let at = |dof| state.q[assembly::node_index(node, dof)];
-        let (v, w) = (at(node_dof::V), at(node_dof::W));
-        loads.moment.x - (v * loads.force.z - w * loads.force.y)
     }
 
     /// Hub loads in H at the hub centre of `blades` identical blades, the reference blade at

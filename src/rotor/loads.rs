@@ -13,9 +13,11 @@
 
 use nalgebra::Vector3;
 
-use super::blade::{KineticFields, ModalBlade, Station};
+use super::blade::{KineticFields, ModalBlade, Operating, Station};
 use super::hub::BladeRootLoads;
 use crate::aero::SectionLoads;
+use crate::beam::assembly;
+use crate::beam::element::node_dof;
 
 impl ModalBlade {
     /// One station's share of the root loads (weighted, about the elastic root) with the
@@ -23,7 +25,7 @@ impl ModalBlade {
     /// accelerations ([`Self::station_acceleration_root_loads`]): (loads, the aerodynamic part).
     /// `pitch` and `pitch_psipsi` are the rigid pitch and its second azimuth derivative
     /// ([`super::blade::PitchControls::at`]).
-    pub(crate) fn station_root_loads(
+    pub(super) fn station_root_loads(
         &self,
         st: &Station,
         (pitch, pitch_psipsi): (f64, f64),
@@ -50,13 +52,34 @@ impl ModalBlade {
 
     /// One station's share of the root loads from the inertia of the elastic accelerations
     /// `x_tt` (weighted, about the elastic root, fields `x`).
-    pub(crate) fn station_acceleration_root_loads(&self, st: &Station, x: &KineticFields, x_tt: &KineticFields) -> BladeRootLoads {
+    pub(super) fn station_acceleration_root_loads(&self, st: &Station, x: &KineticFields, x_tt: &KineticFields) -> BladeRootLoads {
         let section = st.section(&self.beam);
         let m = section.inertia.mass_per_length;
         let (km1, km2) = (section.inertia.km1, section.inertia.km2);
         let p = -m * Vector3::new(x_tt.axial, x_tt.lag, x_tt.flap);
         let torsion = -m * (km1 * km1 + km2 * km2) * x_tt.twist;
         BladeRootLoads { force: st.weight() * p, moment: st.weight() * (self.arm(st, x).cross(&p) + Vector3::new(torsion, 0.0, 0.0)) }
+    }
+
+    /// The torsion moment (N m, + nose up, about the blade's x axis) that the blade outboard of
+    /// the pitch bearing puts on the bearing at azimuth `psi`, with displacements `q`, rates
+    /// `q_t` and accelerations `q_tt` on all global DOFs: the outboard stations' share of the
+    /// root loads moved from the elastic root to the bearing's deflected position,
+    /// `M_x - (v_b F_z - w_b F_y)`. With the bearing at the elastic root it is the root torsion
+    /// moment.
+    pub fn pitch_bearing_moment(&self, op: &Operating, psi: f64, (q, q_t, q_tt): (&[f64], &[f64], &[f64])) -> f64 {
+        let stations = self.station_states_of(q, q_t);
+        let airloads = self.airloads(op, psi, &stations, &mut self.periodic_correction(psi));
+        let (pitch, _, pitch_psipsi) = op.controls.at(psi);
+        let outboard = self.stations().iter().zip(&stations).zip(&airloads).filter(|((st, _), _)| self.beam.control_share(st.radius()) == 1.0);
+        let loads = outboard.fold(BladeRootLoads::default(), |sum, ((st, s), air)| {
+            let (rest, _) = self.station_root_loads(st, (pitch, pitch_psipsi), &air.loads, &s.x, &s.x_t);
+            sum + rest + self.station_acceleration_root_loads(st, &s.x, &st.values(q_tt))
+        });
+        let node = ((self.beam.pitch_bearing - self.beam.hub_length) / self.beam.element_length()).round() as usize;
+        let at = |dof| q[assembly::node_index(node, dof)];
+        let (v, w) = (at(node_dof::V), at(node_dof::W));
+        loads.moment.x - (v * loads.force.z - w * loads.force.y)
     }
 
     /// The deformed position of a station with fields `x` relative to the elastic root.

@@ -19,8 +19,8 @@
 //! - parasite (propulsive) `P_p = -V F_W,x`: the rotor's force along the flight direction times
 //!   the speed (W: x aft; the helicopter flies toward -x_W);
 //! - pitch control `P_c = -N_b mean_psi M_x,bearing theta'_control`, the pitch links' work
-//!   (the torsion moment at the pitch bearing, `ModalBlade::pitch_bearing_moment` in
-//!   [`crate::loads::periodic`]);
+//!   (the torsion moment at the pitch bearing,
+//!   [`crate::rotor::blade::ModalBlade::pitch_bearing_moment`]);
 //! - lag damper `P_d = N_b mean_psi C (v_b')_t^2` at the root, the power the dampers dissipate.
 //!
 //! Then `-M_z Omega = P_i + P_0 + P_p - P_c + P_d`, the energy form of the rotor's power in
@@ -72,7 +72,7 @@ pub fn power_balance(problem: &TrimProblem, s: &TrimSolution, samples: usize) ->
             induced += weight * loads.force.z * lambda_i * tip;
             profile -= weight * (loads.force.y * input.ut + loads.force.z * input.up + loads.moment * input.theta_dot);
         }
-        pitch_control -= blade.pitch_bearing_moment(&s.operating, &state, psi) * omega * s.operating.controls.at(psi).1;
+        pitch_control -= blade.pitch_bearing_moment(&s.operating, psi, (&state.q, &state.q_t, &state.q_tt)) * omega * s.operating.controls.at(psi).1;
         lag_damper += blade.beam.root.lag_damper() * state.q_t[lag_hinge].powi(2);
     }
     let per_rotor = problem.rotor().blades() as f64 / samples as f64;
