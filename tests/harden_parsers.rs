@@ -485,36 +485,45 @@ enum ColumnEdit {
     Delete,
 }
 
+/// Edits of a column of `stations` values, a replaced value drawn from `values`.
+fn column_edit(stations: usize, values: impl Strategy<Value = toml::Value> + 'static) -> impl Strategy<Value = ColumnEdit> {
+    prop_oneof![
+        4 => (0..stations, values).prop_map(|(i, v)| ColumnEdit::Value(i, v)),
+        1 => Just(ColumnEdit::Shorten),
+        1 => (0..stations, 0..stations).prop_map(|(i, j)| ColumnEdit::Swap(i, j)),
+        1 => Just(ColumnEdit::Delete),
+    ]
+}
+
+/// Applies `edit` to the column `key` of `table` (nothing where the column is absent or the
+/// index beyond it).
+fn apply_edit(table: &mut toml::map::Map<String, toml::Value>, key: &str, edit: &ColumnEdit) {
+    let Some(toml::Value::Array(a)) = table.get_mut(key) else { return };
+    match edit {
+        ColumnEdit::Value(i, v) if *i < a.len() => a[*i] = v.clone(),
+        ColumnEdit::Shorten => {
+            a.pop();
+        }
+        ColumnEdit::Swap(i, j) if *i < a.len() && *j < a.len() => a.swap(*i, *j),
+        ColumnEdit::Delete => {
+            table.remove(key);
+        }
+        _ => {}
+    }
+}
+
 #[test]
 fn spanwise_table_edits_never_panic_and_name_the_field() {
     let valid: toml::Value = toml::from_str(TABLE_CASE).unwrap();
     Case::from_toml(TABLE_CASE, ORIGIN).and_then(|case| BeamModel::from_case(&case).map_err(|e| panic!("{e}"))).unwrap();
     let columns: Vec<(String, String)> =
         ["twist", "properties"].iter().flat_map(|table| valid["blade"][*table].as_table().unwrap().keys().map(move |k| (table.to_string(), k.clone()))).collect();
-    let edit = prop_oneof![
-        4 => (0..4usize, odd_value()).prop_map(|(i, v)| ColumnEdit::Value(i, v)),
-        1 => Just(ColumnEdit::Shorten),
-        1 => (0..4usize, 0..4usize).prop_map(|(i, j)| ColumnEdit::Swap(i, j)),
-        1 => Just(ColumnEdit::Delete),
-    ];
-    let strategy = prop::collection::vec((0..columns.len(), edit), 1..4);
+    let strategy = prop::collection::vec((0..columns.len(), column_edit(4, odd_value())), 1..4);
     fuzz("spanwise tables (edited columns)", 3000, strategy, |edits| {
         let mut doc = valid.clone();
         for (c, e) in &edits {
             let (table, key) = &columns[*c];
-            let t = doc["blade"][table.as_str()].as_table_mut().unwrap();
-            let Some(toml::Value::Array(a)) = t.get_mut(key.as_str()) else { continue };
-            match e {
-                ColumnEdit::Value(i, v) if *i < a.len() => a[*i] = v.clone(),
-                ColumnEdit::Shorten => {
-                    a.pop();
-                }
-                ColumnEdit::Swap(i, j) if *i < a.len() && *j < a.len() => a.swap(*i, *j),
-                ColumnEdit::Delete => {
-                    t.remove(key.as_str());
-                }
-                _ => {}
-            }
+            apply_edit(doc["blade"][table.as_str()].as_table_mut().unwrap(), key, e);
         }
         let text = toml::to_string(&doc).unwrap();
         match Case::from_toml(&text, ORIGIN) {
@@ -553,29 +562,11 @@ fn rotor_spanwise_table_edits_never_panic_and_name_the_field() {
     let valid: toml::Value = toml::from_str(&text).unwrap();
     RotorModel::from_case(&Case::from_toml(&text, ORIGIN).unwrap(), 1.225, 3).unwrap();
     let columns: Vec<String> = valid["rotor"]["spanwise"].as_table().unwrap().keys().cloned().collect();
-    let edit = prop_oneof![
-        4 => (0..5usize, prop_oneof![odd_value(), "[a-z]{1,5}".prop_map(toml::Value::String)]).prop_map(|(i, v)| ColumnEdit::Value(i, v)),
-        1 => Just(ColumnEdit::Shorten),
-        1 => (0..5usize, 0..5usize).prop_map(|(i, j)| ColumnEdit::Swap(i, j)),
-        1 => Just(ColumnEdit::Delete),
-    ];
-    let strategy = prop::collection::vec((0..columns.len(), edit), 1..4);
+    let strategy = prop::collection::vec((0..columns.len(), column_edit(5, prop_oneof![odd_value(), "[a-z]{1,5}".prop_map(toml::Value::String)])), 1..4);
     fuzz("rotor spanwise tables (edited columns)", 1000, strategy, |edits| {
         let mut doc = valid.clone();
         for (c, e) in &edits {
-            let t = doc["rotor"]["spanwise"].as_table_mut().unwrap();
-            let Some(toml::Value::Array(a)) = t.get_mut(columns[*c].as_str()) else { continue };
-            match e {
-                ColumnEdit::Value(i, v) if *i < a.len() => a[*i] = v.clone(),
-                ColumnEdit::Shorten => {
-                    a.pop();
-                }
-                ColumnEdit::Swap(i, j) if *i < a.len() && *j < a.len() => a.swap(*i, *j),
-                ColumnEdit::Delete => {
-                    t.remove(columns[*c].as_str());
-                }
-                _ => {}
-            }
+            apply_edit(doc["rotor"]["spanwise"].as_table_mut().unwrap(), &columns[*c], e);
         }
         match Case::from_toml(&toml::to_string(&doc).unwrap(), ORIGIN) {
             Ok(case) => {

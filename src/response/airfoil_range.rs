@@ -56,8 +56,11 @@ pub fn table_excursions(blade: &ModalBlade, op: &Operating, response: &PeriodicR
     let (mut alpha, mut mach) = (vec![(f64::INFINITY, f64::NEG_INFINITY); count], vec![(f64::INFINITY, f64::NEG_INFINITY); count]);
     for k in 0..SAMPLES {
         let psi = TAU * k as f64 / SAMPLES as f64;
-        let state = blade.state_at(op, response, psi);
-        for (j, (_, _, loads, _)) in blade.section_loads(op, psi, &state.q, &state.q_t).into_iter().enumerate() {
+        let (eta, eta_psi) = response.at(psi);
+        let q = blade.state(&eta);
+        let mut q_t = vec![0.0; q.len()];
+        blade.add_modal(&mut q_t, &eta_psi, blade.beam.omega);
+        for (j, (_, _, loads, _)) in blade.section_loads(op, psi, &q, &q_t).into_iter().enumerate() {
             alpha[j] = (alpha[j].0.min(loads.alpha), alpha[j].1.max(loads.alpha));
             mach[j] = (mach[j].0.min(loads.mach), mach[j].1.max(loads.mach));
         }

@@ -85,9 +85,6 @@ impl RotorModel {
         };
         let library = case.rotor_airfoils()?;
         let table_names = rotor.spanwise.as_ref().map(|t| t.airfoil_names()).unwrap_or_default();
-        if let Some(name) = table_names.iter().find(|name| !library.contains_key(**name)) {
-            return Err(bad(format!("rotor.spanwise.airfoil: no airfoil `{name}` in [rotor.airfoils]")));
-        }
         let fallback = match (rotor.airfoil, table_names.is_empty()) {
             (Some(polynomial), _) => Airfoil::Polynomial(polynomial),
             (None, false) => library[table_names[0]].clone(),
