@@ -19,6 +19,13 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -108,6 +115,27 @@
     </ScalarVariable>
     <ScalarVariable name="w_hub" valueReference="110" causality="input" variability="continuous" description="hub velocity, + along +z_H (up the shaft), hub frame H, m/s">
       <Real unit="m/s" min="-50" max="50" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="r_hub" valueReference="111" causality="input" variability="continuous" description="hub yaw rate; the blades turn at Omega + r_hub in space, + right-handed about +z_H (up the shaft), the rotor's sense, hub frame H, rad/s">
+      <Real unit="rad/s" min="-5" max="5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ax_hub" valueReference="112" causality="input" variability="continuous" description="hub centre's acceleration in space (zero unless connected), + along +x_H (aft), hub frame H, m/s2">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ay_hub" valueReference="113" causality="input" variability="continuous" description="hub centre's acceleration in space, + along +y_H (starboard), hub frame H, m/s2">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="az_hub" valueReference="114" causality="input" variability="continuous" description="hub centre's acceleration in space, + along +z_H (up the shaft), hub frame H, m/s2">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="pdot_hub" valueReference="115" causality="input" variability="continuous" description="hub roll acceleration, + right-handed about +x_H, hub frame H, rad/s2">
+      <Real unit="rad/s2" min="-20" max="20" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="qdot_hub" valueReference="116" causality="input" variability="continuous" description="hub pitch acceleration, + right-handed about +y_H, hub frame H, rad/s2">
+      <Real unit="rad/s2" min="-20" max="20" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rdot_hub" valueReference="117" causality="input" variability="continuous" description="hub yaw acceleration, + right-handed about +z_H, hub frame H, rad/s2">
+      <Real unit="rad/s2" min="-20" max="20" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="hub.Fx" valueReference="200" causality="output" variability="continuous" initial="calculated" description="hub force along x_H, + aft, hub frame H, N">
       <Real unit="N"/>
@@ -1673,267 +1701,260 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.blade1.eta1)" valueReference="2000" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1">
-      <Real derivative="460"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta2)" valueReference="2001" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2">
-      <Real derivative="461"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta3)" valueReference="2002" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3">
-      <Real derivative="462"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta4)" valueReference="2003" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4">
-      <Real derivative="463"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta5)" valueReference="2004" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5">
-      <Real derivative="464"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta6)" valueReference="2005" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6">
-      <Real derivative="465"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta7)" valueReference="2006" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7">
-      <Real derivative="466"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta8)" valueReference="2007" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8">
       <Real derivative="467"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta9)" valueReference="2008" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9">
+    <ScalarVariable name="der(state.blade1.eta2)" valueReference="2001" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2">
       <Real derivative="468"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta10)" valueReference="2009" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10">
+    <ScalarVariable name="der(state.blade1.eta3)" valueReference="2002" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3">
       <Real derivative="469"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta1_dot)" valueReference="2010" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade1.eta4)" valueReference="2003" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4">
       <Real derivative="470"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta2_dot)" valueReference="2011" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade1.eta5)" valueReference="2004" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5">
       <Real derivative="471"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta3_dot)" valueReference="2012" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade1.eta6)" valueReference="2005" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6">
       <Real derivative="472"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta4_dot)" valueReference="2013" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade1.eta7)" valueReference="2006" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7">
       <Real derivative="473"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta5_dot)" valueReference="2014" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade1.eta8)" valueReference="2007" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8">
       <Real derivative="474"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta6_dot)" valueReference="2015" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade1.eta9)" valueReference="2008" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9">
       <Real derivative="475"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta7_dot)" valueReference="2016" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade1.eta10)" valueReference="2009" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10">
       <Real derivative="476"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta8_dot)" valueReference="2017" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade1.eta1_dot)" valueReference="2010" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1 time rate">
       <Real derivative="477"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta9_dot)" valueReference="2018" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade1.eta2_dot)" valueReference="2011" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2 time rate">
       <Real derivative="478"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta10_dot)" valueReference="2019" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade1.eta3_dot)" valueReference="2012" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3 time rate">
       <Real derivative="479"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta1)" valueReference="2020" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1">
+    <ScalarVariable name="der(state.blade1.eta4_dot)" valueReference="2013" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4 time rate">
       <Real derivative="480"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta2)" valueReference="2021" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2">
+    <ScalarVariable name="der(state.blade1.eta5_dot)" valueReference="2014" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5 time rate">
       <Real derivative="481"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta3)" valueReference="2022" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3">
+    <ScalarVariable name="der(state.blade1.eta6_dot)" valueReference="2015" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6 time rate">
       <Real derivative="482"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta4)" valueReference="2023" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4">
+    <ScalarVariable name="der(state.blade1.eta7_dot)" valueReference="2016" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7 time rate">
       <Real derivative="483"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta5)" valueReference="2024" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5">
+    <ScalarVariable name="der(state.blade1.eta8_dot)" valueReference="2017" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8 time rate">
       <Real derivative="484"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta6)" valueReference="2025" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6">
+    <ScalarVariable name="der(state.blade1.eta9_dot)" valueReference="2018" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9 time rate">
       <Real derivative="485"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta7)" valueReference="2026" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7">
+    <ScalarVariable name="der(state.blade1.eta10_dot)" valueReference="2019" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10 time rate">
       <Real derivative="486"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta8)" valueReference="2027" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8">
+    <ScalarVariable name="der(state.blade2.eta1)" valueReference="2020" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1">
       <Real derivative="487"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta9)" valueReference="2028" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9">
+    <ScalarVariable name="der(state.blade2.eta2)" valueReference="2021" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2">
       <Real derivative="488"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta10)" valueReference="2029" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10">
+    <ScalarVariable name="der(state.blade2.eta3)" valueReference="2022" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3">
       <Real derivative="489"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta1_dot)" valueReference="2030" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade2.eta4)" valueReference="2023" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4">
       <Real derivative="490"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta2_dot)" valueReference="2031" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade2.eta5)" valueReference="2024" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5">
       <Real derivative="491"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta3_dot)" valueReference="2032" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade2.eta6)" valueReference="2025" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6">
       <Real derivative="492"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta4_dot)" valueReference="2033" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade2.eta7)" valueReference="2026" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7">
       <Real derivative="493"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta5_dot)" valueReference="2034" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade2.eta8)" valueReference="2027" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8">
       <Real derivative="494"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta6_dot)" valueReference="2035" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade2.eta9)" valueReference="2028" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9">
       <Real derivative="495"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta7_dot)" valueReference="2036" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade2.eta10)" valueReference="2029" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10">
       <Real derivative="496"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta8_dot)" valueReference="2037" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade2.eta1_dot)" valueReference="2030" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1 time rate">
       <Real derivative="497"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta9_dot)" valueReference="2038" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade2.eta2_dot)" valueReference="2031" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2 time rate">
       <Real derivative="498"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta10_dot)" valueReference="2039" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade2.eta3_dot)" valueReference="2032" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3 time rate">
       <Real derivative="499"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta1)" valueReference="2040" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1">
+    <ScalarVariable name="der(state.blade2.eta4_dot)" valueReference="2033" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4 time rate">
       <Real derivative="500"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta2)" valueReference="2041" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2">
+    <ScalarVariable name="der(state.blade2.eta5_dot)" valueReference="2034" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5 time rate">
       <Real derivative="501"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta3)" valueReference="2042" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3">
+    <ScalarVariable name="der(state.blade2.eta6_dot)" valueReference="2035" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6 time rate">
       <Real derivative="502"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta4)" valueReference="2043" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4">
+    <ScalarVariable name="der(state.blade2.eta7_dot)" valueReference="2036" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7 time rate">
       <Real derivative="503"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta5)" valueReference="2044" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5">
+    <ScalarVariable name="der(state.blade2.eta8_dot)" valueReference="2037" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8 time rate">
       <Real derivative="504"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta6)" valueReference="2045" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6">
+    <ScalarVariable name="der(state.blade2.eta9_dot)" valueReference="2038" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9 time rate">
       <Real derivative="505"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta7)" valueReference="2046" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7">
+    <ScalarVariable name="der(state.blade2.eta10_dot)" valueReference="2039" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10 time rate">
       <Real derivative="506"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta8)" valueReference="2047" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8">
+    <ScalarVariable name="der(state.blade3.eta1)" valueReference="2040" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1">
       <Real derivative="507"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta9)" valueReference="2048" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9">
+    <ScalarVariable name="der(state.blade3.eta2)" valueReference="2041" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2">
       <Real derivative="508"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta10)" valueReference="2049" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10">
+    <ScalarVariable name="der(state.blade3.eta3)" valueReference="2042" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3">
       <Real derivative="509"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta1_dot)" valueReference="2050" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade3.eta4)" valueReference="2043" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4">
       <Real derivative="510"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta2_dot)" valueReference="2051" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade3.eta5)" valueReference="2044" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5">
       <Real derivative="511"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta3_dot)" valueReference="2052" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade3.eta6)" valueReference="2045" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6">
       <Real derivative="512"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta4_dot)" valueReference="2053" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade3.eta7)" valueReference="2046" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7">
       <Real derivative="513"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta5_dot)" valueReference="2054" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade3.eta8)" valueReference="2047" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8">
       <Real derivative="514"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta6_dot)" valueReference="2055" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade3.eta9)" valueReference="2048" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9">
       <Real derivative="515"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta7_dot)" valueReference="2056" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade3.eta10)" valueReference="2049" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10">
       <Real derivative="516"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta8_dot)" valueReference="2057" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade3.eta1_dot)" valueReference="2050" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1 time rate">
       <Real derivative="517"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta9_dot)" valueReference="2058" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade3.eta2_dot)" valueReference="2051" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2 time rate">
       <Real derivative="518"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta10_dot)" valueReference="2059" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade3.eta3_dot)" valueReference="2052" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3 time rate">
       <Real derivative="519"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta1)" valueReference="2060" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1">
+    <ScalarVariable name="der(state.blade3.eta4_dot)" valueReference="2053" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4 time rate">
       <Real derivative="520"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta2)" valueReference="2061" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2">
+    <ScalarVariable name="der(state.blade3.eta5_dot)" valueReference="2054" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5 time rate">
       <Real derivative="521"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta3)" valueReference="2062" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3">
+    <ScalarVariable name="der(state.blade3.eta6_dot)" valueReference="2055" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6 time rate">
       <Real derivative="522"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta4)" valueReference="2063" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4">
+    <ScalarVariable name="der(state.blade3.eta7_dot)" valueReference="2056" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7 time rate">
       <Real derivative="523"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta5)" valueReference="2064" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5">
+    <ScalarVariable name="der(state.blade3.eta8_dot)" valueReference="2057" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8 time rate">
       <Real derivative="524"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta6)" valueReference="2065" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6">
+    <ScalarVariable name="der(state.blade3.eta9_dot)" valueReference="2058" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9 time rate">
       <Real derivative="525"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta7)" valueReference="2066" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7">
+    <ScalarVariable name="der(state.blade3.eta10_dot)" valueReference="2059" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10 time rate">
       <Real derivative="526"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta8)" valueReference="2067" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8">
+    <ScalarVariable name="der(state.blade4.eta1)" valueReference="2060" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1">
       <Real derivative="527"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta9)" valueReference="2068" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9">
+    <ScalarVariable name="der(state.blade4.eta2)" valueReference="2061" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2">
       <Real derivative="528"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta10)" valueReference="2069" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10">
+    <ScalarVariable name="der(state.blade4.eta3)" valueReference="2062" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3">
       <Real derivative="529"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta1_dot)" valueReference="2070" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade4.eta4)" valueReference="2063" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4">
       <Real derivative="530"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta2_dot)" valueReference="2071" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade4.eta5)" valueReference="2064" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5">
       <Real derivative="531"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta3_dot)" valueReference="2072" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade4.eta6)" valueReference="2065" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6">
       <Real derivative="532"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta4_dot)" valueReference="2073" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade4.eta7)" valueReference="2066" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7">
       <Real derivative="533"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta5_dot)" valueReference="2074" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade4.eta8)" valueReference="2067" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8">
       <Real derivative="534"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta6_dot)" valueReference="2075" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade4.eta9)" valueReference="2068" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9">
       <Real derivative="535"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta7_dot)" valueReference="2076" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade4.eta10)" valueReference="2069" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10">
       <Real derivative="536"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta8_dot)" valueReference="2077" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade4.eta1_dot)" valueReference="2070" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1 time rate">
       <Real derivative="537"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta9_dot)" valueReference="2078" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade4.eta2_dot)" valueReference="2071" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2 time rate">
       <Real derivative="538"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta10_dot)" valueReference="2079" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade4.eta3_dot)" valueReference="2072" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3 time rate">
       <Real derivative="539"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda0)" valueReference="2080" causality="local" variability="continuous" initial="calculated" description="Time derivative of: mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
+    <ScalarVariable name="der(state.blade4.eta4_dot)" valueReference="2073" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4 time rate">
       <Real derivative="540"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda1s)" valueReference="2081" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
+    <ScalarVariable name="der(state.blade4.eta5_dot)" valueReference="2074" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5 time rate">
       <Real derivative="541"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda1c)" valueReference="2082" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
+    <ScalarVariable name="der(state.blade4.eta6_dot)" valueReference="2075" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6 time rate">
       <Real derivative="542"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta7_dot)" valueReference="2076" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7 time rate">
+      <Real derivative="543"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta8_dot)" valueReference="2077" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8 time rate">
+      <Real derivative="544"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta9_dot)" valueReference="2078" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9 time rate">
+      <Real derivative="545"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta10_dot)" valueReference="2079" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10 time rate">
+      <Real derivative="546"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda0)" valueReference="2080" causality="local" variability="continuous" initial="calculated" description="Time derivative of: mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
+      <Real derivative="547"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda1s)" valueReference="2081" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
+      <Real derivative="548"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda1c)" valueReference="2082" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
+      <Real derivative="549"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.azimuth)" valueReference="2083" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 azimuth, not wrapped">
-      <Real unit="rad/s" derivative="543"/>
+      <Real unit="rad/s" derivative="550"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
@@ -1943,15 +1964,15 @@
       <Unknown index="36"/>
       <Unknown index="37"/>
       <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="544"/>
-      <Unknown index="545"/>
-      <Unknown index="546"/>
-      <Unknown index="547"/>
-      <Unknown index="548"/>
-      <Unknown index="549"/>
-      <Unknown index="550"/>
       <Unknown index="551"/>
       <Unknown index="552"/>
       <Unknown index="553"/>
@@ -2029,15 +2050,15 @@
       <Unknown index="625"/>
       <Unknown index="626"/>
       <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
       <Unknown index="30"/>
       <Unknown index="31"/>
       <Unknown index="32"/>
@@ -2636,6 +2657,13 @@
       <Unknown index="625"/>
       <Unknown index="626"/>
       <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

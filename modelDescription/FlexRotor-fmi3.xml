@@ -19,6 +19,13 @@
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
     </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
     </Unit>
@@ -46,6 +53,8 @@
     <Float64Type name="AngularVelocity" quantity="AngularVelocity" unit="rad/s"/>
     <Float64Type name="Length" quantity="Length" unit="m"/>
     <Float64Type name="Velocity" quantity="Velocity" unit="m/s"/>
+    <Float64Type name="Acceleration" quantity="Acceleration" unit="m/s2"/>
+    <Float64Type name="AngularAcceleration" quantity="AngularAcceleration" unit="rad/s2"/>
     <Float64Type name="Time" quantity="Time" unit="s"/>
     <Float64Type name="Density" quantity="Density" unit="kg/m3"/>
     <Float64Type name="Force" quantity="Force" unit="N"/>
@@ -83,6 +92,13 @@
     <Float64 name="u_hub" valueReference="108" causality="input" variability="continuous" description="hub velocity, added to the airspeed's, + along +x_H (aft), hub frame H, m/s" declaredType="Velocity" min="-150" max="150" start="0"/>
     <Float64 name="v_hub" valueReference="109" causality="input" variability="continuous" description="hub velocity, + along +y_H (starboard), hub frame H, m/s" declaredType="Velocity" min="-150" max="150" start="0"/>
     <Float64 name="w_hub" valueReference="110" causality="input" variability="continuous" description="hub velocity, + along +z_H (up the shaft), hub frame H, m/s" declaredType="Velocity" min="-50" max="50" start="0"/>
+    <Float64 name="r_hub" valueReference="111" causality="input" variability="continuous" description="hub yaw rate; the blades turn at Omega + r_hub in space, + right-handed about +z_H (up the shaft), the rotor's sense, hub frame H, rad/s" declaredType="AngularVelocity" min="-5" max="5" start="0"/>
+    <Float64 name="ax_hub" valueReference="112" causality="input" variability="continuous" description="hub centre's acceleration in space (zero unless connected), + along +x_H (aft), hub frame H, m/s2" declaredType="Acceleration" min="-100" max="100" start="0"/>
+    <Float64 name="ay_hub" valueReference="113" causality="input" variability="continuous" description="hub centre's acceleration in space, + along +y_H (starboard), hub frame H, m/s2" declaredType="Acceleration" min="-100" max="100" start="0"/>
+    <Float64 name="az_hub" valueReference="114" causality="input" variability="continuous" description="hub centre's acceleration in space, + along +z_H (up the shaft), hub frame H, m/s2" declaredType="Acceleration" min="-100" max="100" start="0"/>
+    <Float64 name="pdot_hub" valueReference="115" causality="input" variability="continuous" description="hub roll acceleration, + right-handed about +x_H, hub frame H, rad/s2" declaredType="AngularAcceleration" min="-20" max="20" start="0"/>
+    <Float64 name="qdot_hub" valueReference="116" causality="input" variability="continuous" description="hub pitch acceleration, + right-handed about +y_H, hub frame H, rad/s2" declaredType="AngularAcceleration" min="-20" max="20" start="0"/>
+    <Float64 name="rdot_hub" valueReference="117" causality="input" variability="continuous" description="hub yaw acceleration, + right-handed about +z_H, hub frame H, rad/s2" declaredType="AngularAcceleration" min="-20" max="20" start="0"/>
     <Float64 name="hub.Fx" valueReference="200" causality="output" variability="continuous" initial="calculated" description="hub force along x_H, + aft, hub frame H, N" declaredType="Force"/>
     <Float64 name="hub.Fy" valueReference="201" causality="output" variability="continuous" initial="calculated" description="hub force along y_H, + starboard, hub frame H, N" declaredType="Force"/>
     <Float64 name="hub.Fz" valueReference="202" causality="output" variability="continuous" initial="calculated" description="hub force along z_H, + up (thrust), hub frame H, N" declaredType="Force"/>

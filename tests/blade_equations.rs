@@ -7,7 +7,7 @@ use flexrotor::inflow::DreesInflow;
 use flexrotor::response::fet::SecondOrderSystem;
 use flexrotor::rotor::RotorModel;
 use flexrotor::rotor::blade::{InflowField, ModalBlade, Operating, PitchControls};
-use flexrotor::rotor::equations::{BladeInputs, BladeOutputs, ModalState, Parts};
+use flexrotor::rotor::equations::{BladeInputs, BladeOutputs, HubMotion, ModalState, Parts};
 use flexrotor::sim::{InflowModel, Rotor, RotorInputs, SimOptions};
 
 const MODES: usize = 4;
@@ -40,7 +40,7 @@ fn operating(rotor: &RotorModel, p: &Point) -> Operating {
 
 fn evaluate(blade: &ModalBlade, op: &Operating, psi: f64, eta: &[f64], eta_t: &[f64], parts: Parts) -> BladeOutputs {
     let mut out = BladeOutputs::default();
-    blade.evaluate(&BladeInputs { op, psi, hub_rate: 0.0 }, &ModalState { eta, eta_t }, &mut blade.periodic_correction(psi), parts, &mut out);
+    blade.evaluate(&BladeInputs { op, psi, motion: HubMotion::steady(blade.beam.omega) }, &ModalState { eta, eta_t }, &mut blade.periodic_correction(psi), parts, &mut out);
     out
 }
 

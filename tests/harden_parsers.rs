@@ -307,7 +307,20 @@ fn check_csv_error(e: &str) -> Result<(), TestCaseError> {
 
 #[test]
 fn csv_inputs_never_panic_and_name_the_place() {
-    let base = RotorInputs { theta0: 0.1, theta1c: 0.0, theta1s: 0.0, alpha_s: 0.05, phi_s: 0.0, airspeed: 50.0, p_hub: 0.0, q_hub: 0.0, u_hub: 0.0, v_hub: 0.0, w_hub: 0.0 };
+    let base = RotorInputs {
+        theta0: 0.1,
+        theta1c: 0.0,
+        theta1s: 0.0,
+        alpha_s: 0.05,
+        phi_s: 0.0,
+        airspeed: 50.0,
+        p_hub: 0.0,
+        q_hub: 0.0,
+        u_hub: 0.0,
+        v_hub: 0.0,
+        w_hub: 0.0,
+        ..RotorInputs::default()
+    };
     let cell = prop_oneof![
         Just("nan".to_string()),
         Just("inf".to_string()),

@@ -186,6 +186,7 @@ impl Parameters {
             azimuth_step: self.real_or_zero(vr::AZIMUTH_STEP),
             density: self.real_or_zero(vr::RHO),
             omega: (omega > 0.0).then_some(omega),
+            drivetrain_inertia: None,
         })
     }
 }

@@ -256,6 +256,13 @@ const INPUT_RANGES: [(f64, f64, f64); RotorInputs::FIELDS.len()] = [
     (0.0, -150.0, 150.0),
     (0.0, -150.0, 150.0),
     (0.0, -50.0, 50.0),
+    (0.0, -5.0, 5.0),
+    (0.0, -100.0, 100.0),
+    (0.0, -100.0, 100.0),
+    (0.0, -100.0, 100.0),
+    (0.0, -20.0, 20.0),
+    (0.0, -20.0, 20.0),
+    (0.0, -20.0, 20.0),
 ];
 
 /// A table channel as an FMU variable: its name, unit and description with sign and frame.

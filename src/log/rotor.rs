@@ -25,7 +25,7 @@ pub fn default_log_interval(rotor: &Rotor) -> f64 {
 /// outputs come from [`Rotor::sample`], which keeps its derivative for the next step.
 pub fn log_rotor<W: Write + Seek>(logger: &mut RunLogger<W>, t: f64, rotor: &mut Rotor) -> Result<(), LogError> {
     let o = rotor.sample();
-    logger.log(TOPIC_INPUTS, t, &Inputs { rotor: *rotor.inputs(), omega: rotor.omega() })?;
+    logger.log(TOPIC_INPUTS, t, &Inputs { rotor: *rotor.inputs(), omega: rotor.rotor_speed() })?;
     let h = &o.hub;
     logger.log(TOPIC_HUB_LOADS, t, &HubLoads { fx: h.force.x, fy: h.force.y, fz: h.force.z, mx: h.moment.x, my: h.moment.y, mz: h.moment.z })?;
     logger.log(TOPIC_ROTOR, t, &RotorState { ct: o.ct, power: o.power, torque: o.torque, inflow: Inflow::from_states(o.inflow) })?;

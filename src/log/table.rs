@@ -306,7 +306,7 @@ const AZIMUTH_SIGN: &str = "0 aft, + counter-clockwise seen from above";
 /// Every channel: the marching model's inputs (in `RotorInputs::FIELDS` order), hub loads,
 /// rotor performance, inflow states (in the state's order), blade response, the rotor azimuth
 /// and the trim results.
-pub static CHANNELS: [Channel; 39] = [
+pub static CHANNELS: [Channel; 46] = [
     channel(RotorInputs::FIELDS[0], Group::Input, Some("rad"), ("collective pitch at 0.75 R", "+ nose up", BLADE), Quantity::Input(0), FMU_LOG),
     channel(RotorInputs::FIELDS[1], Group::Input, Some("rad"), ("lateral cyclic pitch, the cos psi coefficient", "", ""), Quantity::Input(1), FMU_LOG),
     channel(RotorInputs::FIELDS[2], Group::Input, Some("rad"), ("longitudinal cyclic pitch, the sin psi coefficient", "", ""), Quantity::Input(2), FMU_LOG),
@@ -318,6 +318,27 @@ pub static CHANNELS: [Channel; 39] = [
     channel(RotorInputs::FIELDS[8], Group::Input, Some("m/s"), ("hub velocity, added to the airspeed's", "+ along +x_H (aft)", H), Quantity::Input(8), FMU_LOG),
     channel(RotorInputs::FIELDS[9], Group::Input, Some("m/s"), ("hub velocity", "+ along +y_H (starboard)", H), Quantity::Input(9), FMU_LOG),
     channel(RotorInputs::FIELDS[10], Group::Input, Some("m/s"), ("hub velocity", "+ along +z_H (up the shaft)", H), Quantity::Input(10), FMU_LOG),
+    channel(
+        RotorInputs::FIELDS[11],
+        Group::Input,
+        Some("rad/s"),
+        ("hub yaw rate; the blades turn at Omega + r_hub in space", "+ right-handed about +z_H (up the shaft), the rotor's sense", H),
+        Quantity::Input(11),
+        FMU_LOG,
+    ),
+    channel(
+        RotorInputs::FIELDS[12],
+        Group::Input,
+        Some("m/s2"),
+        ("hub centre's acceleration in space (zero unless connected)", "+ along +x_H (aft)", H),
+        Quantity::Input(12),
+        FMU_LOG,
+    ),
+    channel(RotorInputs::FIELDS[13], Group::Input, Some("m/s2"), ("hub centre's acceleration in space", "+ along +y_H (starboard)", H), Quantity::Input(13), FMU_LOG),
+    channel(RotorInputs::FIELDS[14], Group::Input, Some("m/s2"), ("hub centre's acceleration in space", "+ along +z_H (up the shaft)", H), Quantity::Input(14), FMU_LOG),
+    channel(RotorInputs::FIELDS[15], Group::Input, Some("rad/s2"), ("hub roll acceleration", "+ right-handed about +x_H", H), Quantity::Input(15), FMU_LOG),
+    channel(RotorInputs::FIELDS[16], Group::Input, Some("rad/s2"), ("hub pitch acceleration", "+ right-handed about +y_H", H), Quantity::Input(16), FMU_LOG),
+    channel(RotorInputs::FIELDS[17], Group::Input, Some("rad/s2"), ("hub yaw acceleration", "+ right-handed about +z_H", H), Quantity::Input(17), FMU_LOG),
     channel("hub.Fx", Group::Hub, Some("N"), ("hub force along x_H", "+ aft", H), Quantity::HubForce(Axis::X), EVERY),
     channel("hub.Fy", Group::Hub, Some("N"), ("hub force along y_H", "+ starboard", H), Quantity::HubForce(Axis::Y), EVERY),
     channel("hub.Fz", Group::Hub, Some("N"), ("hub force along z_H", "+ up (thrust)", H), Quantity::HubForce(Axis::Z), EVERY),

@@ -7,7 +7,7 @@ use faer::Mat;
 
 use super::fet::SecondOrderSystem;
 use crate::rotor::blade::{ModalBlade, Operating};
-use crate::rotor::equations::{BladeInputs, BladeOutputs, ModalState, Parts};
+use crate::rotor::equations::{BladeInputs, BladeOutputs, HubMotion, ModalState, Parts};
 
 impl ModalBlade {
     /// The periodic system of one blade in a flight condition, for [`super::fet`].
@@ -28,7 +28,7 @@ impl BladeProblem<'_> {
         let omega = self.blade.beam.omega;
         let eta_t: Vec<f64> = eta_psi.iter().map(|v| omega * v).collect();
         let mut out = BladeOutputs::default();
-        let inputs = BladeInputs { op: self.op, psi, hub_rate: 0.0 };
+        let inputs = BladeInputs { op: self.op, psi, motion: HubMotion::steady(omega) };
         self.blade.evaluate(&inputs, &ModalState { eta, eta_t: &eta_t }, &mut self.blade.periodic_correction(psi), parts, &mut out);
         out
     }

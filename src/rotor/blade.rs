@@ -229,14 +229,6 @@ impl Station {
             *fk += scale * self.modal.col_as_slice(k).iter().zip(&p).map(|(m, p)| m * p).sum::<f64>();
         }
     }
-
-    /// The global DOFs' share `fields^T p` of a distributed load `p`, scaled, added to `out`.
-    fn add_load(&self, p: &KineticFields, scale: f64, out: &mut [f64]) {
-        let p = p.to_array();
-        for i in 0..ELEMENT_DOFS {
-            out[assembly::global_index(self.element, i)] += scale * (0..KINETIC_FIELDS).map(|r| self.fields[(r, i)] * p[r]).sum::<f64>();
-        }
-    }
 }
 
 /// A blade reduced to its rotating modes, with its aerodynamics.
@@ -254,10 +246,12 @@ pub struct ModalBlade {
     modal_mass: Mat<f64>,
     /// Its inverse.
     mass_inverse: Mat<f64>,
-    /// `Phi^T int N_w^T m r dx` (kg m).
-    gyroscopic_flap: Vec<f64>,
-    /// `int m r dx` (kg m) and `int m r (r - x_hub) dx` (kg m^2).
-    mass_moments: (f64, f64),
+    /// The part of [`Self::residual`] proportional to `Omega^2` (the residual at the rotor
+    /// speed less that at rest, on the same modes).
+    centrifugal: ModalResidual,
+    /// The part of [`Self::modal_velocity`] proportional to `Omega` (the Coriolis matrix and
+    /// its derivatives: the velocity matrix less the root lag damper's).
+    coriolis: Vec<Mat<f64>>,
     /// `Phi^T G Phi` (the velocity matrix) at the reference state, then its derivatives along
     /// each mode and along the rigid pitch (the last).
     modal_velocity: Vec<Mat<f64>>,
@@ -288,9 +282,11 @@ impl ModalBlade {
         let aero = aero(0.75 * beam.radius);
         let count = basis.ncols();
         let mass_inverse = modal_mass.partial_piv_lu().solve(Mat::<f64>::identity(count, count));
-        let (load, mass_moments) = flap_inertia(&beam, &stations, n);
-        let gyroscopic_flap = (0..count).map(|j| (0..n).map(|i| basis[(i, j)] * load[i]).sum()).collect();
-        Ok(Self { beam, equilibrium, modes, basis, modal_mass, mass_inverse, gyroscopic_flap, mass_moments, modal_velocity, residual, aero, stations, airload_correction: None })
+        let mut at_rest = beam.clone();
+        at_rest.omega = 0.0;
+        let centrifugal = residual.minus(&ModalResidual::new(&at_rest, &equilibrium, &basis));
+        let coriolis = modal_velocity.iter().zip(velocity_expansion(&at_rest, &equilibrium, &basis)).map(|(g, damper)| g - damper).collect();
+        Ok(Self { beam, equilibrium, modes, basis, modal_mass, mass_inverse, centrifugal, coriolis, modal_velocity, residual, aero, stations, airload_correction: None })
     }
 
     /// Number of modes.
@@ -329,15 +325,10 @@ impl ModalBlade {
         &self.mass_inverse
     }
 
-    /// `Phi^T int N_w^T m r dx` (kg m): the modal projection of the flap inertia load per unit
-    /// hub rate along the blade (docs/sim.md, "Hub rates").
-    pub fn gyroscopic_flap(&self) -> &[f64] {
-        &self.gyroscopic_flap
-    }
-
-    /// `int m r dx` (kg m) and `int m r (r - x_hub) dx` (kg m^2) over the blade.
-    pub fn mass_moments(&self) -> (f64, f64) {
-        self.mass_moments
+    /// The blade's moment of inertia about the shaft, `int m r^2 dx` over the stations (kg
+    /// m^2), with the sections' mass on the blade axis.
+    pub fn polar_inertia(&self) -> f64 {
+        self.stations.iter().map(|st| st.weight * st.section(&self.beam).inertia.mass_per_length * st.radius * st.radius).sum()
     }
 
     /// The aerodynamic section at 0.75 R: the air, the strip-theory options and the reference
@@ -374,6 +365,25 @@ impl ModalBlade {
         }
     }
 
+    /// Adds to the modal structural forces of the reference speed ([`Self::structural_forces_into`])
+    /// what a blade turning at `spin` (rad/s) in space adds: the centrifugal part scaled by
+    /// `(spin / Omega)^2 - 1` and the Coriolis part by `spin / Omega - 1`, at modal state `eta`
+    /// with time rates `eta_t` (1/s). The beam's energy is exactly quadratic in the speed, so
+    /// the sum is the residual of the blade at `spin` on the reference modes.
+    pub fn add_spin_change(&self, spin: f64, pitch: f64, eta: &[f64], eta_t: &[f64], out: &mut [f64]) {
+        let ratio = spin / self.beam.omega;
+        if ratio == 1.0 {
+            return;
+        }
+        self.centrifugal.add_scaled(eta, pitch, ratio * ratio - 1.0, out);
+        let weights = std::iter::once(1.0).chain(eta.iter().copied()).chain(std::iter::once(pitch - self.beam.collective));
+        for (g, w) in self.coriolis.iter().zip(weights) {
+            for (i, r) in out.iter_mut().enumerate() {
+                *r += (ratio - 1.0) * w * (0..eta_t.len()).map(|j| g[(i, j)] * eta_t[j]).sum::<f64>();
+            }
+        }
+    }
+
     /// The Jacobians of the modal structural forces at rigid pitch `pitch`: the modal tangent
     /// stiffness `d(Phi^T R)/d eta`, the derivative of the velocity forces along the modes with
     /// columns `(dG/d eta_j) eta'`, and the velocity matrix `G` (each without the factor Omega
@@ -403,21 +413,6 @@ impl ModalBlade {
         let node = |dof| q[assembly::node_index(self.beam.elements(), dof)];
         TipDeflections { flap: node(element::node_dof::W), lag: node(element::node_dof::V), twist: node(element::node_dof::PHI) }
     }
-}
-
-/// The flap inertia load per unit hub rate on all `dofs` global DOFs, `int N_w^T m r dx`, with
-/// `int m r dx` and `int m r (r - x_hub) dx`, by the stations' quadrature.
-fn flap_inertia(beam: &BeamModel, stations: &[Station], dofs: usize) -> (Vec<f64>, (f64, f64)) {
-    let mut load = vec![0.0; dofs];
-    let (mut first, mut second) = (0.0, 0.0);
-    for st in stations {
-        let m = st.section(beam).inertia.mass_per_length;
-        let w = st.weight * m * st.radius;
-        st.add_load(&KineticFields { flap: 1.0, ..KineticFields::default() }, w, &mut load);
-        first += w;
-        second += w * (st.radius - beam.hub_length);
-    }
-    (load, (first, second))
 }
 
 /// `Phi^T G Phi` (the velocity matrix) at the reference and its central-difference derivatives

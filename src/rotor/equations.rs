@@ -23,8 +23,13 @@
 //! pitch acceleration and the rigid-body parts of U_T' and U_P'; the elastic accelerations they
 //! would add (an added mass of about 2% of the blade's in flap) are left out.
 //!
-//! The hub's angular velocity along the blade axis `p_b = p cos psi + q sin psi` adds the
-//! gyroscopic flap load `2 Omega p_b m r` per unit span (docs/sim.md, "Hub rates").
+//! The hub's motion ([`HubMotion`], docs/sim.md, "Hub motion") enters through the blade's
+//! speed in space (the structure's centrifugal and Coriolis forces, the sections' rotational
+//! velocity) and the inertia load `-m a` of the acceleration the hub gives each station beyond
+//! the steady spin ([`HubMotion::acceleration_at`]; the gyroscopic flap load `2 Omega p_b m r`
+//! of the hub's pitch and roll rates among it).
+
+use nalgebra::Vector3;
 
 use super::blade::{KineticFields, ModalBlade, Operating, Station};
 use super::hub::BladeRootLoads;
@@ -38,9 +43,52 @@ pub struct BladeInputs<'a> {
     pub op: &'a Operating,
     /// The blade's azimuth (rad).
     pub psi: f64,
-    /// The hub's angular velocity along the blade axis, `p cos psi + q sin psi` (rad/s; zero
-    /// for a hub fixed in space).
-    pub hub_rate: f64,
+    /// The hub's motion as the blade sees it.
+    pub motion: HubMotion,
+}
+
+/// The hub's motion as one blade sees it (docs/sim.md, "Hub motion"), in the blade's axes
+/// (precone left out): the rotor speed, the blade's speed in space and the hub's rates and
+/// accelerations. [`HubMotion::steady`] is a hub fixed in space turning at a steady speed.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct HubMotion {
+    /// The rotor speed relative to the hub, `dpsi/dt` (rad/s): the rate of the swashplate's
+    /// cyclic pitch.
+    pub azimuth_rate: f64,
+    /// The blade's angular speed about the shaft in space, `Omega + r` (rad/s).
+    pub spin: f64,
+    /// Its time rate (rad/s^2).
+    pub spin_rate: f64,
+    /// The hub's angular velocity along the blade axis, `p cos psi + q sin psi` (rad/s).
+    pub rate_along: f64,
+    /// The out-of-plane acceleration per unit radius of the hub's angular acceleration,
+    /// `p_dot sin psi - q_dot cos psi` (rad/s^2).
+    pub tilt_acceleration: f64,
+    /// The hub centre's acceleration in space along the blade's radial, lead and up axes
+    /// (m/s^2).
+    pub acceleration: [f64; 3],
+}
+
+impl HubMotion {
+    /// A hub fixed in space, the rotor turning steadily at `omega` (rad/s).
+    pub fn steady(omega: f64) -> Self {
+        Self { azimuth_rate: omega, spin: omega, ..Self::default() }
+    }
+
+    /// Whether the hub's motion accelerates the blade beyond its steady spin.
+    pub fn accelerates(&self) -> bool {
+        self.spin_rate != 0.0 || self.rate_along != 0.0 || self.tilt_acceleration != 0.0 || self.acceleration != [0.0; 3]
+    }
+
+    /// The acceleration (m/s^2, blade axes) of the point at radius `x` (m) on the blade axis
+    /// beyond that of a hub fixed in space turning steadily at [`Self::spin`]: the hub's own,
+    /// the tangential `spin_rate x`, and out of plane the gyroscopic `2 spin rate_along x`
+    /// with the hub's angular acceleration `tilt_acceleration x` (first order in the hub's
+    /// rates; their products with the deflections left out).
+    pub fn acceleration_at(&self, x: f64) -> Vector3<f64> {
+        let [radial, lead, up] = self.acceleration;
+        Vector3::new(radial, lead + self.spin_rate * x, up + x * (2.0 * self.spin * self.rate_along + self.tilt_acceleration))
+    }
 }
 
 /// One blade's state in its modes.
@@ -94,10 +142,11 @@ pub struct BladeOutputs {
     pub structural: Vec<f64>,
     /// `Phi^T Q_aero` (N m per unit modal coordinate).
     pub aerodynamic: Vec<f64>,
+    /// `Phi^T` of the inertia loads of the hub's motion (N m per unit modal coordinate; zero
+    /// for a steady hub).
+    pub hub_inertia: Vec<f64>,
     /// The modal rates per rev `eta' = eta_t / Omega` the structural forces were evaluated with (empty when only the aerodynamic forces are asked for).
     pub rates: Vec<f64>,
-    /// The hub's angular velocity along the blade axis (rad/s) the forces were evaluated with.
-    pub hub_rate: f64,
     /// Root loads (blade frame, at the elastic root) of the aerodynamic and inertia loads but
     /// for the inertia of the elastic accelerations ([`ModalBlade::acceleration_root_loads`]);
     /// zero unless asked for.
@@ -109,13 +158,13 @@ pub struct BladeOutputs {
 }
 
 impl BladeOutputs {
-    /// The generalized forces of the periodic second-order system in azimuth,
-    /// `[Phi^T (R + Omega G eta') - Phi^T Q_aero] / Omega^2 + 2 p_b Phi^T int N_w^T m r dx / Omega`,
-    /// for the blade `blade`: `(Phi^T M Phi) eta'' + f = 0`.
+    /// The generalized forces of the second-order system in the azimuth of the reference
+    /// speed Omega, `[Phi^T (R + Omega G eta') - Phi^T Q_aero - Phi^T Q_hub] / Omega^2`, for the
+    /// blade `blade`: `(Phi^T M Phi) eta'' + f = 0`.
     pub fn generalized_forces(&self, blade: &ModalBlade, out: &mut [f64]) {
         let omega = blade.beam.omega;
         for (k, f) in out.iter_mut().enumerate() {
-            *f = (self.structural[k] - self.aerodynamic[k]) / (omega * omega) + 2.0 * self.hub_rate * blade.gyroscopic_flap()[k] / omega;
+            *f = (self.structural[k] - self.aerodynamic[k] - self.hub_inertia[k]) / (omega * omega);
         }
     }
 }
@@ -131,7 +180,9 @@ impl ModalBlade {
         out.structural.resize(n, 0.0);
         out.aerodynamic.clear();
         out.aerodynamic.resize(n, 0.0);
-        out.hub_rate = inputs.hub_rate;
+        out.hub_inertia.clear();
+        out.hub_inertia.resize(n, 0.0);
+        let motion = &inputs.motion;
         out.root = BladeRootLoads::default();
         out.aerodynamic_root = BladeRootLoads::default();
         out.stations.clear();
@@ -140,13 +191,18 @@ impl ModalBlade {
             let omega = self.beam.omega;
             out.rates.extend(state.eta_t.iter().map(|v| v / omega));
             self.structural_forces_into(pitch, state.eta, &out.rates, &mut out.structural, None);
+            self.add_spin_change(motion.spin, pitch, state.eta, state.eta_t, &mut out.structural);
         }
         for st in self.stations() {
             let kinematics = self.station_state(st, state);
-            let air = self.station_airloads(st, inputs.op, inputs.psi, &kinematics, correction);
+            let air = self.station_airloads(st, inputs.op, inputs.psi, motion, &kinematics, correction);
             st.add_modal_load(&KineticFields::load(&air.loads.force, air.loads.moment), st.weight(), &mut out.aerodynamic);
+            if motion.accelerates() {
+                let inertia = -st.section(&self.beam).inertia.mass_per_length * motion.acceleration_at(st.radius());
+                st.add_modal_load(&KineticFields::load(&inertia, 0.0), st.weight(), &mut out.hub_inertia);
+            }
             if parts == Parts::ForcesAndRootLoads {
-                let (rest, aerodynamic) = self.station_root_loads(st, (pitch, pitch_psipsi), &air.loads, &kinematics.x, &kinematics.x_t);
+                let (rest, aerodynamic) = self.station_root_loads(st, motion, (pitch, pitch_psipsi), &air.loads, &kinematics.x, &kinematics.x_t);
                 out.root = out.root + rest;
                 out.aerodynamic_root = out.aerodynamic_root + aerodynamic;
             }
@@ -161,18 +217,22 @@ impl ModalBlade {
 
     /// The aerodynamics of every station for the station kinematics `states` (one per station,
     /// for a state that need not lie in the modes), corrected by `correction`.
+    /// The hub is fixed in space and the rotor turns at the reference speed.
     pub fn airloads(&self, op: &Operating, psi: f64, states: &[StationState], correction: &mut Correction) -> Vec<StationAirloads> {
-        self.stations().iter().zip(states).map(|(st, s)| self.station_airloads(st, op, psi, s, correction)).collect()
+        let motion = HubMotion::steady(self.beam.omega);
+        self.stations().iter().zip(states).map(|(st, s)| self.station_airloads(st, op, psi, &motion, s, correction)).collect()
     }
 
     /// The root loads (blade frame, at the elastic root) and their aerodynamic part, for station
     /// kinematics `states` and aerodynamics `airloads`, but for the inertia of the elastic
-    /// accelerations ([`Self::acceleration_root_loads`]).
+    /// accelerations ([`Self::acceleration_root_loads`]), the hub fixed in space and the rotor
+    /// turning at the reference speed.
     pub fn root_loads_without_accelerations(&self, op: &Operating, psi: f64, states: &[StationState], airloads: &[StationAirloads]) -> (BladeRootLoads, BladeRootLoads) {
         let (pitch, _, pitch_psipsi) = op.controls.at(psi);
+        let motion = HubMotion::steady(self.beam.omega);
         let (mut root, mut aerodynamic_root) = (BladeRootLoads::default(), BladeRootLoads::default());
         for ((st, s), air) in self.stations().iter().zip(states).zip(airloads) {
-            let (rest, aerodynamic) = self.station_root_loads(st, (pitch, pitch_psipsi), &air.loads, &s.x, &s.x_t);
+            let (rest, aerodynamic) = self.station_root_loads(st, &motion, (pitch, pitch_psipsi), &air.loads, &s.x, &s.x_t);
             root = root + rest;
             aerodynamic_root = aerodynamic_root + aerodynamic;
         }
@@ -207,9 +267,10 @@ impl ModalBlade {
         move |st, _, _| self.airload_correction.as_ref().map(|c| c.at(st.index(), psi))
     }
 
-    /// The aerodynamics of station `st` with kinematics `s` at azimuth `psi`.
-    fn station_airloads(&self, st: &Station, op: &Operating, psi: f64, s: &StationState, correction: &mut Correction) -> StationAirloads {
-        let input = self.section_input(st, op, psi, s);
+    /// The aerodynamics of station `st` with kinematics `s` at azimuth `psi`, the hub moving
+    /// as `motion`.
+    fn station_airloads(&self, st: &Station, op: &Operating, psi: f64, motion: &HubMotion, s: &StationState, correction: &mut Correction) -> StationAirloads {
+        let input = self.section_input(st, op, psi, motion, s);
         let mut loads = quasi_steady_loads(st.aero(), &input);
         if let Some([fy, fz, m]) = correction(st, &input, &loads) {
             loads.force.y += fy;
@@ -220,11 +281,14 @@ impl ModalBlade {
         StationAirloads { loads, input }
     }
 
-    /// The kinematic input of the strip theory at station `st` with kinematics `s`.
-    fn section_input(&self, st: &Station, op: &Operating, psi: f64, s: &StationState) -> SectionInput {
+    /// The kinematic input of the strip theory at station `st` with kinematics `s`, the hub
+    /// moving as `motion`. The free stream and the inflow are by the reference tip speed
+    /// ([`Operating`]); the section turns at the blade's speed in space.
+    fn section_input(&self, st: &Station, op: &Operating, psi: f64, motion: &HubMotion, s: &StationState) -> SectionInput {
         let (x, x_t) = (&s.x, &s.x_t);
-        let (omega, radius) = (self.beam.omega, self.beam.radius);
-        let tip_speed = omega * radius;
+        let radius = self.beam.radius;
+        let tip_speed = self.beam.omega * radius;
+        let (omega, azimuth_rate) = (motion.spin, motion.azimuth_rate);
         let r = st.radius() / radius;
         // The blade's azimuth from the in-plane free stream's direction.
         let (sin_w, cos_w) = (psi - op.wind_azimuth).sin_cos();
@@ -239,8 +303,8 @@ impl ModalBlade {
             up: op.inflow.at(r, psi) * tip_speed + x_t.flap + op.mu * tip_speed * cos_w * self.beam.precone + x.flap_slope * radial,
             ur: op.mu * tip_speed * cos_w,
             theta: self.beam.rigid_pitch(st.radius(), pitch) + x.twist,
-            theta_dot: omega * share * pitch_psi + x_t.twist,
-            theta_ddot: omega * omega * share * pitch_psipsi,
+            theta_dot: azimuth_rate * share * pitch_psi + x_t.twist,
+            theta_ddot: azimuth_rate * azimuth_rate * share * pitch_psipsi,
             ut_dot: op.mu * tip_speed * omega * cos_w,
             up_dot: -op.mu * tip_speed * omega * sin_w * slope,
             r,

@@ -14,6 +14,7 @@
 use nalgebra::Vector3;
 
 use super::blade::{KineticFields, ModalBlade, Operating, Station};
+use super::equations::HubMotion;
 use super::hub::BladeRootLoads;
 use crate::aero::SectionLoads;
 use crate::beam::assembly;
@@ -24,25 +25,28 @@ impl ModalBlade {
     /// section loads `aero` at fields `x` and rates `x_t`, but for the inertia of the elastic
     /// accelerations ([`Self::station_acceleration_root_loads`]): (loads, the aerodynamic part).
     /// `pitch` and `pitch_psipsi` are the rigid pitch and its second azimuth derivative
-    /// ([`super::blade::PitchControls::at`]).
+    /// ([`super::blade::PitchControls::at`]); the rotor turns at `motion.spin` in space and
+    /// the hub's motion adds its acceleration ([`HubMotion::acceleration_at`]).
     pub(super) fn station_root_loads(
         &self,
         st: &Station,
+        motion: &HubMotion,
         (pitch, pitch_psipsi): (f64, f64),
         aero: &SectionLoads,
         x: &KineticFields,
         x_t: &KineticFields,
     ) -> (BladeRootLoads, BladeRootLoads) {
-        let omega = self.beam.omega;
+        let omega = motion.spin;
         let section = st.section(&self.beam);
         let m = section.inertia.mass_per_length;
         let radius = st.radius() + x.axial;
-        let a = Vector3::new(-2.0 * omega * x_t.lag - omega * omega * radius, 2.0 * omega * x_t.axial - omega * omega * x.lag, 0.0);
+        let a = Vector3::new(-2.0 * omega * x_t.lag - omega * omega * radius, 2.0 * omega * x_t.axial - omega * omega * x.lag, 0.0) + motion.acceleration_at(st.radius());
         let p = aero.force - m * a;
         let theta = self.beam.rigid_pitch(st.radius(), pitch) + x.twist;
         let (km1, km2) = (section.inertia.km1, section.inertia.km2);
         let pitch_acceleration = self.beam.control_share(st.radius()) * pitch_psipsi;
-        let torsion = aero.moment - m * (km1 * km1 + km2 * km2) * omega * omega * pitch_acceleration - m * omega * omega * (km2 * km2 - km1 * km1) * theta.sin() * theta.cos();
+        let pitch_inertia = m * (km1 * km1 + km2 * km2) * motion.azimuth_rate * motion.azimuth_rate * pitch_acceleration;
+        let torsion = aero.moment - pitch_inertia - m * omega * omega * (km2 * km2 - km1 * km1) * theta.sin() * theta.cos();
         let arm = self.arm(st, x);
         let w = st.weight();
         let total = BladeRootLoads { force: w * p, moment: w * (arm.cross(&p) + Vector3::new(torsion, 0.0, 0.0)) };
@@ -71,9 +75,10 @@ impl ModalBlade {
         let stations = self.station_states_of(q, q_t);
         let airloads = self.airloads(op, psi, &stations, &mut self.periodic_correction(psi));
         let (pitch, _, pitch_psipsi) = op.controls.at(psi);
+        let motion = HubMotion::steady(self.beam.omega);
         let outboard = self.stations().iter().zip(&stations).zip(&airloads).filter(|((st, _), _)| self.beam.control_share(st.radius()) == 1.0);
         let loads = outboard.fold(BladeRootLoads::default(), |sum, ((st, s), air)| {
-            let (rest, _) = self.station_root_loads(st, (pitch, pitch_psipsi), &air.loads, &s.x, &s.x_t);
+            let (rest, _) = self.station_root_loads(st, &motion, (pitch, pitch_psipsi), &air.loads, &s.x, &s.x_t);
             sum + rest + self.station_acceleration_root_loads(st, &s.x, &st.values(q_tt))
         });
         let node = ((self.beam.pitch_bearing - self.beam.hub_length) / self.beam.element_length()).round() as usize;

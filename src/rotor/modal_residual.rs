@@ -82,16 +82,14 @@ impl ModalResidual {
         Self { reference_pitch: beam.collective, monomials, coefficients, terms }
     }
 
-    /// Writes the modal residual at modal state `eta` and rigid pitch `pitch` into `out` and,
-    /// if given, its Jacobian `d out / d eta` into `jacobian`.
-    pub(crate) fn evaluate(&self, eta: &[f64], pitch: f64, out: &mut [f64], jacobian: Option<&mut Mat<f64>>) {
-        let h = harmonics(pitch - self.reference_pitch);
-        let n = eta.len();
-        out.fill(0.0);
-        let mut blocks = self.terms.chunks_exact(HARMONICS * n);
+    /// Adds `scale` times the modal residual at modal state `eta` and rigid pitch `pitch` to
+    /// `out`.
+    pub(crate) fn add_scaled(&self, eta: &[f64], pitch: f64, scale: f64, out: &mut [f64]) {
+        let h = harmonics(pitch - self.reference_pitch).map(|hj| scale * hj);
+        let mut blocks = self.terms.chunks_exact(HARMONICS * eta.len());
         let mut add = |value: f64| {
             let block = blocks.next().expect("one block of coefficients per monomial");
-            for (harmonic, hj) in block.chunks_exact(n).zip(h) {
+            for (harmonic, hj) in block.chunks_exact(eta.len()).zip(h) {
                 let scale = hj * value;
                 for (o, c) in out.iter_mut().zip(harmonic) {
                     *o += scale * c;
@@ -99,6 +97,23 @@ impl ModalResidual {
             }
         };
         for_each_monomial(eta, &mut add);
+    }
+
+    /// The expansion of `self - other`, two expansions on the same modes and reference pitch
+    /// (the residual is linear in its coefficients).
+    pub(crate) fn minus(&self, other: &Self) -> Self {
+        let coefficients = self.coefficients.iter().zip(&other.coefficients).map(|(a, b)| a - b).collect();
+        let terms = self.terms.iter().zip(&other.terms).map(|(a, b)| a - b).collect();
+        Self { reference_pitch: self.reference_pitch, monomials: self.monomials.clone(), coefficients, terms }
+    }
+
+    /// Writes the modal residual at modal state `eta` and rigid pitch `pitch` into `out` and,
+    /// if given, its Jacobian `d out / d eta` into `jacobian`.
+    pub(crate) fn evaluate(&self, eta: &[f64], pitch: f64, out: &mut [f64], jacobian: Option<&mut Mat<f64>>) {
+        let h = harmonics(pitch - self.reference_pitch);
+        let n = eta.len();
+        out.fill(0.0);
+        self.add_scaled(eta, pitch, 1.0, out);
         if let Some(jac) = jacobian {
             let mut combined = Mat::<f64>::zeros(n, self.monomials.len());
             for (c, hj) in self.coefficients.iter().zip(h) {

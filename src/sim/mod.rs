@@ -71,8 +71,13 @@ pub struct SimOptions {
     pub azimuth_step: f64,
     /// Air density (kg/m^3).
     pub density: f64,
-    /// Rotor speed (rad/s); `None` takes the case's.
+    /// Reference rotor speed (rad/s): the blade's modes, the nondimensional free stream and
+    /// inflow; `None` takes the case's.
     pub omega: Option<f64>,
+    /// The drivetrain's inertia about the shaft without the blades (kg m^2): with it the rotor
+    /// speed is a state driven by the engine torque ([`RotorSpeed::Engine`]); `None`: the rotor
+    /// speed is prescribed.
+    pub drivetrain_inertia: Option<f64>,
 }
 
 /// The default internal step, 5 deg of azimuth (docs/sim.md, "Integrator and step").
@@ -83,7 +88,7 @@ impl Default for SimOptions {
     /// and step": within 0.44% of the converged outputs), sea-level density 1.225 kg/m^3, the
     /// case's rotor speed.
     fn default() -> Self {
-        Self { modes: 8, aero: AeroModel::QuasiSteady, inflow: InflowModel::PittPeters, azimuth_step: DEFAULT_AZIMUTH_STEP, density: 1.225, omega: None }
+        Self { modes: 8, aero: AeroModel::QuasiSteady, inflow: InflowModel::PittPeters, azimuth_step: DEFAULT_AZIMUTH_STEP, density: 1.225, omega: None, drivetrain_inertia: None }
     }
 }
 
@@ -114,20 +119,58 @@ pub struct RotorInputs {
     pub v_hub: f64,
     /// Hub velocity along +z_H (up the shaft), m/s.
     pub w_hub: f64,
+    /// Hub yaw rate about +z_H (up the shaft, the rotor's own sense of rotation), rad/s: the
+    /// blades turn at `Omega + r_hub` in space.
+    pub r_hub: f64,
+    /// The hub centre's acceleration in space along +x_H, m/s^2 (zero unless connected).
+    pub ax_hub: f64,
+    /// The hub centre's acceleration along +y_H, m/s^2.
+    pub ay_hub: f64,
+    /// The hub centre's acceleration along +z_H, m/s^2.
+    pub az_hub: f64,
+    /// The hub's roll acceleration about +x_H, rad/s^2.
+    pub pdot_hub: f64,
+    /// The hub's pitch acceleration about +y_H, rad/s^2.
+    pub qdot_hub: f64,
+    /// The hub's yaw acceleration about +z_H, rad/s^2.
+    pub rdot_hub: f64,
 }
 
 impl RotorInputs {
     /// The fields by name, in declaration order (the CSV columns and FMU variable names).
-    pub const FIELDS: [&'static str; 11] = ["theta0", "theta1c", "theta1s", "alpha_s", "phi_s", "airspeed", "p_hub", "q_hub", "u_hub", "v_hub", "w_hub"];
+    pub const FIELDS: [&'static str; 18] = [
+        "theta0", "theta1c", "theta1s", "alpha_s", "phi_s", "airspeed", "p_hub", "q_hub", "u_hub", "v_hub", "w_hub", "r_hub", "ax_hub", "ay_hub", "az_hub", "pdot_hub", "qdot_hub",
+        "rdot_hub",
+    ];
 
     /// The values in the order of [`Self::FIELDS`].
-    pub fn to_array(&self) -> [f64; 11] {
-        [self.theta0, self.theta1c, self.theta1s, self.alpha_s, self.phi_s, self.airspeed, self.p_hub, self.q_hub, self.u_hub, self.v_hub, self.w_hub]
+    pub fn to_array(&self) -> [f64; 18] {
+        [
+            self.theta0,
+            self.theta1c,
+            self.theta1s,
+            self.alpha_s,
+            self.phi_s,
+            self.airspeed,
+            self.p_hub,
+            self.q_hub,
+            self.u_hub,
+            self.v_hub,
+            self.w_hub,
+            self.r_hub,
+            self.ax_hub,
+            self.ay_hub,
+            self.az_hub,
+            self.pdot_hub,
+            self.qdot_hub,
+            self.rdot_hub,
+        ]
     }
 
     /// From values in the order of [`Self::FIELDS`].
-    pub fn from_array(v: [f64; 11]) -> Self {
-        Self { theta0: v[0], theta1c: v[1], theta1s: v[2], alpha_s: v[3], phi_s: v[4], airspeed: v[5], p_hub: v[6], q_hub: v[7], u_hub: v[8], v_hub: v[9], w_hub: v[10] }
+    pub fn from_array(v: [f64; 18]) -> Self {
+        let [theta0, theta1c, theta1s, alpha_s, phi_s, airspeed, p_hub, q_hub, u_hub, v_hub, w_hub, r_hub, ax_hub, ay_hub, az_hub, pdot_hub, qdot_hub, rdot_hub] = v;
+        Self { theta0, theta1c, theta1s, alpha_s, phi_s, airspeed, p_hub, q_hub, u_hub, v_hub, w_hub, r_hub, ax_hub, ay_hub, az_hub, pdot_hub, qdot_hub, rdot_hub }
     }
 
     /// The hub's velocity in frame H (m/s): `(u_hub, v_hub, w_hub)` plus the airspeed's,
@@ -140,19 +183,39 @@ impl RotorInputs {
     }
 }
 
+/// How the rotor speed is set (docs/sim.md, "Rotor speed").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RotorSpeed {
+    /// Prescribed: `omega` (rad/s) when set, changing at `omega_dot` (rad/s^2) from then.
+    Prescribed {
+        /// The rotor speed relative to the hub (rad/s).
+        omega: f64,
+        /// Its rate (rad/s^2).
+        omega_dot: f64,
+    },
+    /// A state of the drivetrain ([`SimOptions::drivetrain_inertia`]) driven by the engine's
+    /// torque on the shaft (N m, + driving the rotor).
+    Engine {
+        /// The engine torque (N m).
+        torque: f64,
+    },
+}
+
 /// The outputs of the marching model at one instant.
 #[derive(Clone, Debug, PartialEq)]
 pub struct RotorOutputs {
     /// Hub loads at the hub centre, fixed hub frame H (N, N m), by force summation of every
     /// blade's root loads.
     pub hub: HubLoads,
-    /// Thrust coefficient `Fz / (rho pi R^2 (Omega R)^2)`.
+    /// Thrust coefficient `Fz / (rho pi R^2 (Omega R)^2)` at the reference rotor speed.
     pub ct: f64,
-    /// Shaft power `torque * Omega` (W).
+    /// Shaft power `torque * omega` (W).
     pub power: f64,
     /// Rotor torque, the shaft torque that drives the rotor, `-Mz` (N m, + for a rotor that
     /// absorbs power).
     pub torque: f64,
+    /// The rotor speed relative to the hub (rad/s).
+    pub omega: f64,
     /// Induced inflow states in the state's order `[lambda0, lambda1s, lambda1c]` (by Omega R;
     /// lambda1s the sin psi and lambda1c the cos psi harmonic).
     pub inflow: [f64; 3],

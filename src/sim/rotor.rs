@@ -6,7 +6,7 @@ use std::sync::Arc;
 use nalgebra::Vector3;
 
 use super::rk4::Rk4;
-use super::{InflowModel, RotorInputs, RotorOutputs, SimError, SimOptions};
+use super::{InflowModel, RotorInputs, RotorOutputs, RotorSpeed, SimError, SimOptions};
 use crate::aero::dynamic_stall as ds;
 use crate::aero::leishman_beddoes::LbInput;
 use crate::aero::{SectionInput, SectionLoads};
@@ -15,8 +15,8 @@ use crate::inflow::{DreesInflow, PittPetersInput, PittPetersState, pitt_peters};
 use crate::response::unsteady;
 use crate::rotor::RotorModel;
 use crate::rotor::blade::{InflowField, ModalBlade, Operating, PitchControls, Station};
-use crate::rotor::equations::{BladeInputs, BladeOutputs, ModalState, Parts};
-use crate::rotor::hub::{self, BladeRootLoads, HubLoads};
+use crate::rotor::equations::{BladeInputs, BladeOutputs, HubMotion, ModalState, Parts};
+use crate::rotor::hub::{self, HubLoads};
 use crate::rotor::unsteady::{self as rotor_unsteady, SectionState, UnsteadyModel};
 use crate::trim::coupled::TrimSolution;
 
@@ -25,6 +25,9 @@ use crate::trim::coupled::TrimSolution;
 const REST_INFLOW: f64 = 1e-3;
 /// The largest advance ratio the marching rotor takes (docs/sim.md, "Hub motion").
 const MAX_ADVANCE_RATIO: f64 = 0.5;
+/// The largest rotor speed the marching rotor takes, over the reference speed (docs/sim.md,
+/// "Rotor speed").
+const MAX_SPEED_RATIO: f64 = 1.5;
 
 /// What does not change while marching: the blade and the rotor's constants.
 struct Model {
@@ -34,6 +37,17 @@ struct Model {
     force_scale: f64,
     /// The unsteady section model when the aerodynamics carry its states.
     unsteady: Option<UnsteadyModel>,
+    /// One blade's response to a spin-up ([`spin_up`]).
+    spin_up: SpinUp,
+}
+
+/// One blade's response to a rate of change of the rotor speed at the reference equilibrium,
+/// per unit rate (rad/s^2): its modal accelerations (1/s^2 per rad/s^2) and the shaft torque
+/// its inertia takes (kg m^2: the blade's polar inertia less the relief of its lag modes).
+#[derive(Clone, Debug)]
+struct SpinUp {
+    accelerations: Vec<f64>,
+    inertia: f64,
 }
 
 impl Model {
@@ -53,8 +67,13 @@ pub struct Rotor {
     model: Arc<Model>,
     options: SimOptions,
     inputs: RotorInputs,
+    /// The rotor speed in force.
+    speed: RotorSpeed,
+    /// The time it was set (s), from which a prescribed speed changes at its rate.
+    speed_time: f64,
     time: f64,
-    /// `[blade 1: eta, eta_t, blade 2: ..., lambda0, lambda1s, lambda1c, psi]`.
+    /// `[blade 1: eta, eta_t, blade 2: ..., lambda0, lambda1s, lambda1c, psi]`, the section
+    /// states, then with a drivetrain the rotor speed.
     x: Vec<f64>,
     rk4: Rk4,
     scratch: Scratch,
@@ -102,6 +121,8 @@ impl Scratch {
 struct Evaluation {
     hub: Option<HubLoads>,
     inflow_rate: [f64; 3],
+    /// The rate of the rotor speed (rad/s^2).
+    speed_rate: f64,
 }
 
 impl Rotor {
@@ -135,11 +156,28 @@ impl Rotor {
         if let Some((name, asked, model)) = mismatch.into_iter().find(|(_, a, m)| a != m) {
             return Err(SimError::Setup(format!("the options ask for {name} = {asked}, the rotor model {} has {model}", rotor.name())));
         }
+        if let Some(inertia) = options.drivetrain_inertia.filter(|i| !(i.is_finite() && *i >= 0.0)) {
+            return Err(SimError::Setup(format!("drivetrain_inertia = {inertia} kg m^2: must be finite and not negative")));
+        }
         let force_scale = rotor.thrust_scale();
         let unsteady = rotor.unsteady_model(options.aero).map_err(SimError::Setup)?;
-        let model = Model { blade, blades: rotor.blades(), force_scale, unsteady };
-        let mut marching =
-            Self { model: Arc::new(model), options: options.clone(), inputs: RotorInputs::default(), time: 0.0, x: Vec::new(), rk4: Rk4::default(), scratch: Scratch::default() };
+        let spin_up = spin_up(&blade);
+        let model = Model { blade, blades: rotor.blades(), force_scale, unsteady, spin_up };
+        let speed = match options.drivetrain_inertia {
+            Some(_) => RotorSpeed::Engine { torque: 0.0 },
+            None => RotorSpeed::Prescribed { omega: model.omega(), omega_dot: 0.0 },
+        };
+        let mut marching = Self {
+            model: Arc::new(model),
+            options: options.clone(),
+            inputs: RotorInputs::default(),
+            speed,
+            speed_time: 0.0,
+            time: 0.0,
+            x: Vec::new(),
+            rk4: Rk4::default(),
+            scratch: Scratch::default(),
+        };
         marching.start_from_rest();
         Ok(marching)
     }
@@ -163,7 +201,7 @@ impl Rotor {
             return Err(SimError::Input { field: "alpha_s", value: inputs.alpha_s, reason: "the shaft tilt must stay within +-90 deg" });
         }
         let [u, v, _] = inputs.hub_velocity();
-        if u.hypot(v) > MAX_ADVANCE_RATIO * self.model.tip_speed() {
+        if u.hypot(v) > MAX_ADVANCE_RATIO * self.rotor_speed() * self.model.blade.beam.radius {
             let field = if inputs.u_hub == 0.0 && inputs.v_hub == 0.0 { "airspeed" } else { "u_hub, v_hub" };
             let reason = "the hub's in-plane speed must stay within the model's advance ratio 0.5 (docs/sim.md, \"Hub motion\")";
             return Err(SimError::Input { field, value: u.hypot(v), reason });
@@ -177,19 +215,63 @@ impl Rotor {
         &self.inputs
     }
 
+    /// Sets the rotor speed from now on: prescribed without a drivetrain, the engine torque
+    /// with one. A value that is not finite, or a speed not in `(0, 1.5 Omega_ref]`, is an
+    /// error naming the input.
+    pub fn set_speed(&mut self, speed: RotorSpeed) -> Result<(), SimError> {
+        let limit = MAX_SPEED_RATIO * self.model.omega();
+        match (speed, self.options.drivetrain_inertia) {
+            (RotorSpeed::Prescribed { omega, .. }, None) if !(omega > 0.0 && omega <= limit) => {
+                Err(SimError::Input { field: "omega", value: omega, reason: "the rotor speed must lie in (0, 1.5 times the reference speed]" })
+            }
+            (RotorSpeed::Prescribed { omega_dot, .. }, None) if !omega_dot.is_finite() => Err(SimError::Input { field: "omega_dot", value: omega_dot, reason: "must be finite" }),
+            (RotorSpeed::Engine { torque }, Some(_)) if !torque.is_finite() => Err(SimError::Input { field: "engine_torque", value: torque, reason: "must be finite" }),
+            (RotorSpeed::Prescribed { omega, .. }, Some(_)) => {
+                Err(SimError::Input { field: "omega", value: omega, reason: "with a drivetrain the rotor speed is a state: set the engine torque" })
+            }
+            (RotorSpeed::Engine { torque }, None) => Err(SimError::Input { field: "engine_torque", value: torque, reason: "without a drivetrain the rotor speed is prescribed" }),
+            _ => {
+                self.speed = speed;
+                self.speed_time = self.time;
+                Ok(())
+            }
+        }
+    }
+
+    /// The rotor speed setting in force.
+    pub fn speed(&self) -> RotorSpeed {
+        self.speed
+    }
+
+    /// The rotor speed relative to the hub now (rad/s).
+    pub fn rotor_speed(&self) -> f64 {
+        if self.x.is_empty() { self.model.omega() } else { self.speed_at(self.time, &self.x) }
+    }
+
+    /// The rotor's polar moment of inertia about the shaft, its blades' `int m r^2 dx` (kg m^2;
+    /// the drivetrain's not included).
+    pub fn polar_inertia(&self) -> f64 {
+        self.model.blades as f64 * self.model.blade.polar_inertia()
+    }
+
     /// Time zero, blade 1 at azimuth zero, every blade at the reference static equilibrium
     /// at rest in the rotating frame, the inflow states zero but for a small mean inflow
     /// (1e-3) that gives the Pitt-Peters mass flow a direction; unsteady section states zero.
     pub fn start_from_rest(&mut self) {
         self.time = 0.0;
-        self.x = vec![0.0; self.section_offset() + self.section_len()];
+        self.speed_time = 0.0;
+        self.x = vec![0.0; self.section_offset() + self.section_len() + usize::from(self.options.drivetrain_inertia.is_some())];
         let i = self.inflow_offset();
         self.x[i] = REST_INFLOW;
+        if let Some(k) = self.speed_index() {
+            self.x[k] = self.model.omega();
+        }
     }
 
     /// Time zero, blade 1 at azimuth zero and every blade on the trim's periodic response at
     /// its own azimuth; the inputs become the trim's controls, shaft tilts and airspeed (hub
-    /// rates zero); the mean inflow is the trim's, the Pitt-Peters harmonics Drees' gradients
+    /// rates zero) and the rotor speed the reference speed (prescribed, steady; with a
+    /// drivetrain the state); the mean inflow is the trim's, the Pitt-Peters harmonics Drees' gradients
     /// of it; the unsteady section states (if carried) those of the trimmed response
     /// ([`unsteady::periodic_states`]: the trim's own states with its delta airloads).
     /// The trim must be of the same case, density and mode count.
@@ -204,7 +286,12 @@ impl Rotor {
         let inputs = RotorInputs { theta0: c.theta_75, theta1c: c.theta_1c, theta1s: c.theta_1s, alpha_s: c.alpha_s, phi_s: c.phi_s, airspeed, ..RotorInputs::default() };
         self.set_inputs(&inputs)?;
         self.time = 0.0;
+        self.speed_time = 0.0;
         let omega = self.model.omega();
+        match self.speed_index() {
+            Some(k) => self.x[k] = omega,
+            None => self.speed = RotorSpeed::Prescribed { omega, omega_dot: 0.0 },
+        }
         for m in 0..self.model.blades {
             let (eta, eta_psi) = trim.response.at(self.azimuth_of(0.0, m));
             let o = 2 * n * m;
@@ -301,10 +388,12 @@ impl Rotor {
         let tip = (0..model.blades).map(|m| model.blade.tip(&model.blade.state(&self.x[2 * n * m..2 * n * m + n]))).collect();
         let inflow = self.inflow_state(&self.x);
         let torque = -hub.moment.z;
+        let omega = self.rotor_speed();
         let outputs = RotorOutputs {
             ct: hub.force.z / model.force_scale,
-            power: torque * model.omega(),
+            power: torque * omega,
             torque,
+            omega,
             hub,
             inflow: [inflow.lambda0, inflow.lambda1s, inflow.lambda1c],
             tip,
@@ -342,6 +431,7 @@ impl Rotor {
             names.extend((1..=n).map(|k| format!("blade{m}.eta{k}_dot")));
         }
         names.extend(["lambda0", "lambda1s", "lambda1c", "azimuth"].map(String::from));
+        let drivetrain = self.speed_index().map(|_| "omega".to_string());
         if let Some(model) = &self.model.unsteady {
             let prefix = match model {
                 UnsteadyModel::Attached(_) => "lb",
@@ -353,6 +443,7 @@ impl Rotor {
                 }
             }
         }
+        names.extend(drivetrain);
         names
     }
 
@@ -402,7 +493,8 @@ impl Rotor {
         (states.iter().map(|x| x[ds::SEPARATION].clamp(0.0, 1.0)).collect(), states.iter().map(|x| x[ds::CN_VORTEX]).collect())
     }
 
-    /// Rotor speed Omega (rad/s).
+    /// The reference rotor speed Omega (rad/s): the modes', the nondimensional free stream's
+    /// and inflow's, and the internal step's ([`SimOptions::azimuth_step`] over it).
     pub fn omega(&self) -> f64 {
         self.model.omega()
     }
@@ -430,6 +522,35 @@ impl Rotor {
     /// Number of section states (zero without an unsteady model).
     fn section_len(&self) -> usize {
         self.section_states() * self.model.blades * self.model.blade.stations().len()
+    }
+
+    /// Index of the rotor speed in the state, with a drivetrain.
+    fn speed_index(&self) -> Option<usize> {
+        self.options.drivetrain_inertia.map(|_| self.section_offset() + self.section_len())
+    }
+
+    /// The rotor speed relative to the hub (rad/s) at time `time` and state `x`.
+    fn speed_at(&self, time: f64, x: &[f64]) -> f64 {
+        match (self.speed, self.speed_index()) {
+            (_, Some(k)) => x[k],
+            (RotorSpeed::Prescribed { omega, omega_dot }, None) => omega + omega_dot * (time - self.speed_time),
+            (RotorSpeed::Engine { .. }, None) => self.model.omega(),
+        }
+    }
+
+    /// The hub's motion as the blade at azimuth `psi` sees it, the rotor turning at `omega`
+    /// (rad/s) relative to the hub and speeding up at `omega_dot` (rad/s^2).
+    fn motion(&self, psi: f64, omega: f64, omega_dot: f64) -> HubMotion {
+        let i = &self.inputs;
+        let (s, c) = psi.sin_cos();
+        HubMotion {
+            azimuth_rate: omega,
+            spin: omega + i.r_hub,
+            spin_rate: omega_dot + i.rdot_hub,
+            rate_along: i.p_hub * c + i.q_hub * s,
+            tilt_acceleration: i.pdot_hub * s - i.qdot_hub * c,
+            acceleration: [i.ax_hub * c + i.ay_hub * s, i.ay_hub * c - i.ax_hub * s, i.az_hub],
+        }
     }
 
     /// Azimuth of blade `m` when blade 1 is at `psi`.
@@ -471,15 +592,9 @@ impl Rotor {
         Ok(Operating { mu, wind_azimuth, inflow: InflowField::Drees(DreesInflow { free: lambda_free, induced: lambda0, kx, ky }), controls })
     }
 
-    /// `p cos psi + q sin psi`: the hub angular velocity along the blade axis (rad/s).
-    fn hub_rate_along(&self, psi: f64) -> f64 {
-        let (s, c) = psi.sin_cos();
-        self.inputs.p_hub * c + self.inputs.q_hub * s
-    }
-
     /// The state derivative and, if `with_hub`, the hub loads; or why the model cannot give them.
     fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64], scratch: &mut Scratch, with_hub: bool, mode: SectionMode) -> Result<Option<HubLoads>, SimError> {
-        let e = self.evaluate(x, scratch, with_hub, mode).map_err(|reason| SimError::Evaluation { time, reason })?;
+        let e = self.evaluate(time, x, scratch, with_hub, mode).map_err(|reason| SimError::Evaluation { time, reason })?;
         let n = self.model.blade.mode_count();
         for (m, accel) in scratch.accelerations.chunks_exact(n).enumerate() {
             let o = 2 * n * m;
@@ -488,8 +603,12 @@ impl Rotor {
         }
         let i = self.inflow_offset();
         out[i..i + 3].copy_from_slice(&e.inflow_rate);
-        out[i + 3] = self.model.omega();
-        out[self.section_offset()..].copy_from_slice(&scratch.section_rates);
+        out[i + 3] = self.speed_at(time, x);
+        let sections = self.section_offset();
+        out[sections..sections + scratch.section_rates.len()].copy_from_slice(&scratch.section_rates);
+        if let Some(k) = self.speed_index() {
+            out[k] = e.speed_rate;
+        }
         Ok(e.hub)
     }
 
@@ -500,7 +619,7 @@ impl Rotor {
     /// it does not apply.
     fn update_sections(&self, time: f64, h: f64, x: &mut [f64], start: &[Option<SectionState>]) -> Result<(), SimError> {
         let Some(model) = &self.model.unsteady else { return Ok(()) };
-        let now = self.section_inputs(x).map_err(|reason| SimError::Evaluation { time, reason })?;
+        let now = self.section_inputs(time, x).map_err(|reason| SimError::Evaluation { time, reason })?;
         let (o, k) = (self.section_offset(), model.states());
         let stations = self.model.blade.stations().len();
         for (j, (start, now)) in start.iter().zip(&now).enumerate() {
@@ -515,9 +634,10 @@ impl Rotor {
         Ok(())
     }
 
-    /// The unsteady model's input of every blade's stations at state `x`,
+    /// The unsteady model's input of every blade's stations at time `time` and state `x`,
     /// `[blade * stations + station]` (`None` where the model does not apply).
-    fn section_inputs(&self, x: &[f64]) -> Result<Vec<Option<LbInput>>, String> {
+    fn section_inputs(&self, time: f64, x: &[f64]) -> Result<Vec<Option<LbInput>>, String> {
+        let omega = self.speed_at(time, x);
         let blade = &self.model.blade;
         let op = self.operating(&self.inflow_state(x))?;
         let psi = x[self.inflow_offset() + 3];
@@ -529,7 +649,7 @@ impl Rotor {
                 inputs.push(rotor_unsteady::model_input(st.aero(), input));
                 None
             };
-            let inputs_m = BladeInputs { op: &op, psi: psi_m, hub_rate: self.hub_rate_along(psi_m) };
+            let inputs_m = BladeInputs { op: &op, psi: psi_m, motion: self.motion(psi_m, omega, 0.0) };
             blade.evaluate(&inputs_m, &self.blade_state(x, m), &mut record, Parts::Aerodynamic, &mut outputs);
         }
         Ok(inputs)
@@ -542,15 +662,28 @@ impl Rotor {
         ModalState { eta: &x[o..o + n], eta_t: &x[o + n..o + 2 * n] }
     }
 
-    /// Modal accelerations of every blade (into `scratch.accelerations`), the inflow rates and,
-    /// if `with_hub`, the hub loads at state `x`. One evaluation of the blade equations per
-    /// blade gives its modal forces and the aerodynamic root loads that drive the inflow; the
-    /// total root loads add the inertia of the accelerations, only when asked for.
-    fn evaluate(&self, x: &[f64], scratch: &mut Scratch, with_hub: bool, mode: SectionMode) -> Result<Evaluation, String> {
+    /// Modal accelerations of every blade (into `scratch.accelerations`), the inflow rates, the
+    /// rate of the rotor speed and, if `with_hub`, the hub loads at time `time` and state `x`.
+    /// One evaluation of the blade equations per blade gives its modal forces and the
+    /// aerodynamic root loads that drive the inflow; the total root loads add the inertia of
+    /// the accelerations, only when asked for or when the drivetrain needs the shaft torque.
+    /// With a drivetrain the blades are evaluated steadily turning, and the spin-up's share
+    /// ([`SpinUp`]) is added once the rate of the rotor speed is known.
+    fn evaluate(&self, time: f64, x: &[f64], scratch: &mut Scratch, with_hub: bool, mode: SectionMode) -> Result<Evaluation, String> {
         let model = &self.model;
         let blade = &model.blade;
         let n = blade.mode_count();
         let omega = model.omega();
+        let speed = self.speed_at(time, x);
+        if !(speed > 0.0 && speed <= MAX_SPEED_RATIO * omega) {
+            return Err(format!("the rotor speed {speed} rad/s left (0, 1.5 times the reference speed {omega} rad/s]"));
+        }
+        let (prescribed_rate, engine_torque) = match self.speed {
+            RotorSpeed::Prescribed { omega_dot, .. } if self.speed_index().is_none() => (omega_dot, None),
+            RotorSpeed::Prescribed { .. } => (0.0, None),
+            RotorSpeed::Engine { torque } => (0.0, Some(torque)),
+        };
+        let hub_wanted = with_hub || engine_torque.is_some();
         let inflow = self.inflow_state(x);
         let op = self.operating(&inflow)?;
         let psi = x[self.inflow_offset() + 3];
@@ -585,29 +718,42 @@ impl Rotor {
                 };
                 Some(rotor_unsteady::correction_of(st.aero(), input, loads, &now?, &coefficients?))
             };
-            let inputs = BladeInputs { op: &op, psi: psi_m, hub_rate: self.hub_rate_along(psi_m) };
+            let inputs = BladeInputs { op: &op, psi: psi_m, motion: self.motion(psi_m, speed, prescribed_rate) };
             blade.evaluate(&inputs, &state, &mut correction, Parts::ForcesAndRootLoads, outputs);
             outputs.generalized_forces(blade, forces);
             for (i, a) in accel.iter_mut().enumerate() {
                 *a = -omega * omega * (0..n).map(|j| blade.modal_mass_inverse()[(i, j)] * forces[j]).sum::<f64>();
             }
             aerodynamic = aerodynamic + hub::blade_contribution(&outputs.aerodynamic_root, psi_m, blade.beam.precone, blade.beam.hub_length);
-            if with_hub {
+            if hub_wanted {
                 let root = outputs.root + blade.acceleration_root_loads(&outputs.stations, &blade.modal_fields(accel));
-                hub = hub + hub::blade_contribution(&self.with_hub_rate_inertia(root, psi_m), psi_m, blade.beam.precone, blade.beam.hub_length);
+                hub = hub + hub::blade_contribution(&root, psi_m, blade.beam.precone, blade.beam.hub_length);
             }
         }
+        let speed_rate = match engine_torque {
+            Some(torque) => self.drive(torque, &mut hub, accelerations),
+            None => prescribed_rate,
+        };
         let inflow_rate = self.inflow_rate(&inflow, &aerodynamic)?;
-        Ok(Evaluation { hub: with_hub.then_some(hub), inflow_rate })
+        Ok(Evaluation { hub: with_hub.then_some(hub), inflow_rate, speed_rate })
     }
 
-    /// Root loads of one blade with the inertia load of the hub rates added.
-    fn with_hub_rate_inertia(&self, mut loads: BladeRootLoads, psi: f64) -> BladeRootLoads {
-        let (first, second) = self.model.blade.mass_moments();
-        let scale = 2.0 * self.model.omega() * self.hub_rate_along(psi);
-        loads.force.z -= scale * first;
-        loads.moment.y += scale * second;
-        loads
+    /// The drivetrain `(I_d + N J) dOmega/dt = Q_engine - Q_0`: the rate of the rotor speed
+    /// (rad/s^2) given the engine torque `torque` and the hub loads `hub` of the blades turning
+    /// steadily (shaft torque `Q_0 = -Mz`); adds the spin-up's share to the modal
+    /// `accelerations` and to the shaft torque (the spin-up's in-plane forces cancel over the
+    /// blades).
+    fn drive(&self, torque: f64, hub: &mut HubLoads, accelerations: &mut [f64]) -> f64 {
+        let SpinUp { accelerations: per_rate, inertia } = &self.model.spin_up;
+        let blades_inertia = self.model.blades as f64 * inertia;
+        let rate = (torque + hub.moment.z) / (self.options.drivetrain_inertia.unwrap_or(0.0) + blades_inertia);
+        for accel in accelerations.chunks_exact_mut(per_rate.len()) {
+            for (a, p) in accel.iter_mut().zip(per_rate) {
+                *a += rate * p;
+            }
+        }
+        hub.moment.z -= blades_inertia * rate;
+        rate
     }
 
     /// `dlambda/dt`: Pitt-Peters driven by the aerodynamic thrust and moments at the hub
@@ -637,6 +783,30 @@ impl Rotor {
             InflowModel::Frozen => Ok([0.0; 3]),
         }
     }
+}
+
+/// One blade's response to a spin-up at its reference equilibrium, with the pitch at the
+/// reference, in still air: the difference of two evaluations of the blade equations, speeding
+/// up at 1 rad/s^2 and steady (the aerodynamic and elastic forces cancel; the inertia is
+/// linear in the rate).
+fn spin_up(blade: &ModalBlade) -> SpinUp {
+    let n = blade.mode_count();
+    let zeros = vec![0.0; n];
+    let controls = PitchControls { theta_75: blade.beam.collective, ..PitchControls::default() };
+    let op = Operating { mu: 0.0, wind_azimuth: 0.0, inflow: InflowField::Uniform(0.0), controls };
+    let omega = blade.beam.omega;
+    let response = |spin_rate: f64| {
+        let motion = HubMotion { spin_rate, ..HubMotion::steady(omega) };
+        let mut out = BladeOutputs::default();
+        blade.evaluate(&BladeInputs { op: &op, psi: 0.0, motion }, &ModalState { eta: &zeros, eta_t: &zeros }, &mut |_, _, _| None, Parts::ForcesAndRootLoads, &mut out);
+        let mut forces = vec![0.0; n];
+        out.generalized_forces(blade, &mut forces);
+        let accel: Vec<f64> = (0..n).map(|i| -omega * omega * (0..n).map(|j| blade.modal_mass_inverse()[(i, j)] * forces[j]).sum::<f64>()).collect();
+        let root = out.root + blade.acceleration_root_loads(&out.stations, &blade.modal_fields(&accel));
+        (accel, -hub::blade_contribution(&root, 0.0, blade.beam.precone, blade.beam.hub_length).moment.z)
+    };
+    let ((steady, torque), (speeding, torque_speeding)) = (response(0.0), response(1.0));
+    SpinUp { accelerations: speeding.iter().zip(&steady).map(|(a, b)| a - b).collect(), inertia: torque_speeding - torque }
 }
 
 /// The free stream over the disk, from the hub's velocity in frame H.

@@ -51,6 +51,7 @@ pub fn step(k: usize) -> Step {
         u_hub: 0.0,
         v_hub: 0.0,
         w_hub: 0.0,
+        ..Default::default()
     };
     let inputs = Inputs { rotor, omega: OMEGA };
     let loads = HubLoads { fx: 100.0 * (4.0 * psi0).sin(), fy: -50.0, fz: 20_000.0 + 300.0 * (4.0 * psi0).cos(), mx: 10.0, my: -20.0, mz: -3000.0 };
