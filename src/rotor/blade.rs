@@ -231,6 +231,17 @@ impl Station {
     }
 }
 
+/// The parts of a blade's modal structure that scale with the rotor speed.
+#[derive(Clone, Debug)]
+pub struct SpeedParts {
+    /// The part of the modal residual proportional to `Omega^2` (the residual at the rotor
+    /// speed less that at rest, on the same modes).
+    centrifugal: ModalResidual,
+    /// The part of the modal velocity matrix proportional to `Omega` (the Coriolis matrix and
+    /// its derivatives: the velocity matrix less the root lag damper's).
+    coriolis: Vec<Mat<f64>>,
+}
+
 /// A blade reduced to its rotating modes, with its aerodynamics.
 #[derive(Clone, Debug)]
 pub struct ModalBlade {
@@ -246,12 +257,9 @@ pub struct ModalBlade {
     modal_mass: Mat<f64>,
     /// Its inverse.
     mass_inverse: Mat<f64>,
-    /// The part of [`Self::residual`] proportional to `Omega^2` (the residual at the rotor
-    /// speed less that at rest, on the same modes).
-    centrifugal: ModalResidual,
-    /// The part of [`Self::modal_velocity`] proportional to `Omega` (the Coriolis matrix and
-    /// its derivatives: the velocity matrix less the root lag damper's).
-    coriolis: Vec<Mat<f64>>,
+    /// The parts of the structure that scale with the speed, made at first use
+    /// ([`Self::speed_parts`]).
+    speed_parts: std::sync::OnceLock<SpeedParts>,
     /// `Phi^T G Phi` (the velocity matrix) at the reference state, then its derivatives along
     /// each mode and along the rigid pitch (the last).
     modal_velocity: Vec<Mat<f64>>,
@@ -282,11 +290,8 @@ impl ModalBlade {
         let aero = aero(0.75 * beam.radius);
         let count = basis.ncols();
         let mass_inverse = modal_mass.partial_piv_lu().solve(Mat::<f64>::identity(count, count));
-        let mut at_rest = beam.clone();
-        at_rest.omega = 0.0;
-        let centrifugal = residual.minus(&ModalResidual::new(&at_rest, &equilibrium, &basis));
-        let coriolis = modal_velocity.iter().zip(velocity_expansion(&at_rest, &equilibrium, &basis)).map(|(g, damper)| g - damper).collect();
-        Ok(Self { beam, equilibrium, modes, basis, modal_mass, mass_inverse, centrifugal, coriolis, modal_velocity, residual, aero, stations, airload_correction: None })
+        let speed_parts = std::sync::OnceLock::new();
+        Ok(Self { beam, equilibrium, modes, basis, modal_mass, mass_inverse, speed_parts, modal_velocity, residual, aero, stations, airload_correction: None })
     }
 
     /// Number of modes.
@@ -375,13 +380,27 @@ impl ModalBlade {
         if ratio == 1.0 {
             return;
         }
-        self.centrifugal.add_scaled(eta, pitch, ratio * ratio - 1.0, out);
+        let parts = self.speed_parts();
+        parts.centrifugal.add_scaled(eta, pitch, ratio * ratio - 1.0, out);
         let weights = std::iter::once(1.0).chain(eta.iter().copied()).chain(std::iter::once(pitch - self.beam.collective));
-        for (g, w) in self.coriolis.iter().zip(weights) {
+        for (g, w) in parts.coriolis.iter().zip(weights) {
             for (i, r) in out.iter_mut().enumerate() {
                 *r += (ratio - 1.0) * w * (0..eta_t.len()).map(|j| g[(i, j)] * eta_t[j]).sum::<f64>();
             }
         }
+    }
+
+    /// The parts of the modal structure proportional to the speed's square and to the speed,
+    /// made on first use (as many assemblies as the blade's own expansion; a march makes them
+    /// at its start, a trim at the reference speed never).
+    pub fn speed_parts(&self) -> &SpeedParts {
+        self.speed_parts.get_or_init(|| {
+            let mut at_rest = self.beam.clone();
+            at_rest.omega = 0.0;
+            let centrifugal = self.residual.minus(&ModalResidual::new(&at_rest, &self.equilibrium, &self.basis));
+            let coriolis = self.modal_velocity.iter().zip(velocity_expansion(&at_rest, &self.equilibrium, &self.basis)).map(|(g, damper)| g - damper).collect();
+            SpeedParts { centrifugal, coriolis }
+        })
     }
 
     /// The Jacobians of the modal structural forces at rigid pitch `pitch`: the modal tangent

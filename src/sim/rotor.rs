@@ -151,6 +151,7 @@ impl Rotor {
             return Err(SimError::Setup(format!("azimuth_step = {} rad: must lie in (0, 0.2]", options.azimuth_step)));
         }
         let blade = rotor.blade().clone();
+        blade.speed_parts();
         let n = blade.mode_count();
         let mismatch = [("modes", options.modes as f64, n as f64), ("density", options.density, rotor.density()), ("omega", options.omega.unwrap_or(rotor.omega()), rotor.omega())];
         if let Some((name, asked, model)) = mismatch.into_iter().find(|(_, a, m)| a != m) {
