@@ -32,6 +32,9 @@
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
     </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
@@ -71,7 +74,7 @@
     <ScalarVariable name="rho" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Air density">
       <Real unit="kg/m3" min="0.01" max="2" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="omega" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Rotor speed; 0 takes the case's">
+    <ScalarVariable name="omega_ref" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Reference rotor speed (the blade's modes, mu, the inflow and CT are by it); 0 takes the case's">
       <Real unit="rad/s" min="0" max="1000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="log_file" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="MCAP time-history log path (Co-Simulation; trim mode also writes &lt;stem&gt;.floquet.json beside it); empty: no log">
@@ -82,6 +85,12 @@
     </ScalarVariable>
     <ScalarVariable name="section_analysis" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Analysis of the case's box sections (case: each section's own `analysis` key; thin-walled; finite-element: meshed ply by ply): 0 = case, 1 = thin-walled, 2 = finite-element">
       <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="speed_control" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Rotor speed: prescribed by the inputs omega and omega_dot, or the drivetrain's state driven by engine_torque (Co-Simulation): 1 = prescribed, 2 = drivetrain">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="drivetrain_inertia" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="The drivetrain's inertia about the shaft, the blades' not included (speed_control = drivetrain)">
+      <Real unit="kg.m2" min="0" max="10000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="theta0" valueReference="100" causality="input" variability="continuous" description="collective pitch at 0.75 R, + nose up, blade frame, rad">
       <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0.13962634015954636"/>
@@ -137,6 +146,15 @@
     <ScalarVariable name="rdot_hub" valueReference="117" causality="input" variability="continuous" description="hub yaw acceleration, + right-handed about +z_H, hub frame H, rad/s2">
       <Real unit="rad/s2" min="-20" max="20" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="omega" valueReference="118" causality="input" variability="continuous" description="prescribed rotor speed relative to the hub (0: the reference speed), changing at omega_dot from when it is set, rad/s">
+      <Real unit="rad/s" min="0" max="1000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_dot" valueReference="119" causality="input" variability="continuous" description="rate of the prescribed rotor speed, rad/s2">
+      <Real unit="rad/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine_torque" valueReference="120" causality="input" variability="continuous" description="engine torque on the shaft, with a drivetrain, + driving the rotor, N.m">
+      <Real unit="N.m" min="-10000000" max="10000000" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="hub.Fx" valueReference="200" causality="output" variability="continuous" initial="calculated" description="hub force along x_H, + aft, hub frame H, N">
       <Real unit="N"/>
     </ScalarVariable>
@@ -164,25 +182,31 @@
     <ScalarVariable name="torque" valueReference="208" causality="output" variability="continuous" initial="calculated" description="shaft torque driving the rotor, -Mz, + when the rotor absorbs power, N.m">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow.lambda0" valueReference="209" causality="output" variability="continuous" initial="calculated" description="mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
+    <ScalarVariable name="rotor_speed" valueReference="209" causality="output" variability="continuous" initial="calculated" description="rotor speed relative to the hub in force: the prescribed omega or the drivetrain's state, rad/s">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="polar_inertia" valueReference="210" causality="output" variability="continuous" initial="calculated" description="the blades' polar moment of inertia about the shaft, int m r^2 dx, kg.m2">
+      <Real unit="kg.m2"/>
+    </ScalarVariable>
+    <ScalarVariable name="inflow.lambda0" valueReference="211" causality="output" variability="continuous" initial="calculated" description="mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow.lambda1s" valueReference="210" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
+    <ScalarVariable name="inflow.lambda1s" valueReference="212" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow.lambda1c" valueReference="211" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
+    <ScalarVariable name="inflow.lambda1c" valueReference="213" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.tip_flap" valueReference="212" causality="output" variability="continuous" initial="calculated" description="tip out-of-plane deflection, + up (w), blade frame, m">
+    <ScalarVariable name="blade1.tip_flap" valueReference="214" causality="output" variability="continuous" initial="calculated" description="tip out-of-plane deflection, + up (w), blade frame, m">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.tip_lag" valueReference="213" causality="output" variability="continuous" initial="calculated" description="tip in-plane deflection, + lagging back (-v), blade frame, m">
+    <ScalarVariable name="blade1.tip_lag" valueReference="215" causality="output" variability="continuous" initial="calculated" description="tip in-plane deflection, + lagging back (-v), blade frame, m">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.tip_twist" valueReference="214" causality="output" variability="continuous" initial="calculated" description="tip elastic twist, + nose up (phi), blade frame, rad">
+    <ScalarVariable name="blade1.tip_twist" valueReference="216" causality="output" variability="continuous" initial="calculated" description="tip elastic twist, + nose up (phi), blade frame, rad">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="azimuth" valueReference="215" causality="output" variability="continuous" initial="calculated" description="blade 1 azimuth psi in [0, 2 pi), 0 aft, + counter-clockwise seen from above, hub frame H, rad">
+    <ScalarVariable name="azimuth" valueReference="217" causality="output" variability="continuous" initial="calculated" description="blade 1 azimuth psi in [0, 2 pi), 0 aft, + counter-clockwise seen from above, hub frame H, rad">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="trim.theta0" valueReference="300" causality="calculatedParameter" variability="fixed" initial="calculated" description="trimmed collective pitch at 0.75 R, + nose up, blade frame, rad">
@@ -1701,265 +1725,260 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.blade1.eta1)" valueReference="2000" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1">
-      <Real derivative="467"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta2)" valueReference="2001" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2">
-      <Real derivative="468"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta3)" valueReference="2002" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3">
-      <Real derivative="469"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta4)" valueReference="2003" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4">
-      <Real derivative="470"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta5)" valueReference="2004" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5">
-      <Real derivative="471"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta6)" valueReference="2005" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6">
-      <Real derivative="472"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta7)" valueReference="2006" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7">
-      <Real derivative="473"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta8)" valueReference="2007" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8">
       <Real derivative="474"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta9)" valueReference="2008" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9">
+    <ScalarVariable name="der(state.blade1.eta2)" valueReference="2001" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2">
       <Real derivative="475"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta10)" valueReference="2009" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10">
+    <ScalarVariable name="der(state.blade1.eta3)" valueReference="2002" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3">
       <Real derivative="476"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta1_dot)" valueReference="2010" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade1.eta4)" valueReference="2003" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4">
       <Real derivative="477"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta2_dot)" valueReference="2011" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade1.eta5)" valueReference="2004" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5">
       <Real derivative="478"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta3_dot)" valueReference="2012" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade1.eta6)" valueReference="2005" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6">
       <Real derivative="479"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta4_dot)" valueReference="2013" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade1.eta7)" valueReference="2006" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7">
       <Real derivative="480"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta5_dot)" valueReference="2014" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade1.eta8)" valueReference="2007" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8">
       <Real derivative="481"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta6_dot)" valueReference="2015" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade1.eta9)" valueReference="2008" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9">
       <Real derivative="482"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta7_dot)" valueReference="2016" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade1.eta10)" valueReference="2009" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10">
       <Real derivative="483"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta8_dot)" valueReference="2017" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade1.eta1_dot)" valueReference="2010" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1 time rate">
       <Real derivative="484"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta9_dot)" valueReference="2018" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade1.eta2_dot)" valueReference="2011" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2 time rate">
       <Real derivative="485"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta10_dot)" valueReference="2019" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade1.eta3_dot)" valueReference="2012" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3 time rate">
       <Real derivative="486"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta1)" valueReference="2020" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1">
+    <ScalarVariable name="der(state.blade1.eta4_dot)" valueReference="2013" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4 time rate">
       <Real derivative="487"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta2)" valueReference="2021" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2">
+    <ScalarVariable name="der(state.blade1.eta5_dot)" valueReference="2014" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5 time rate">
       <Real derivative="488"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta3)" valueReference="2022" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3">
+    <ScalarVariable name="der(state.blade1.eta6_dot)" valueReference="2015" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6 time rate">
       <Real derivative="489"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta4)" valueReference="2023" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4">
+    <ScalarVariable name="der(state.blade1.eta7_dot)" valueReference="2016" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7 time rate">
       <Real derivative="490"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta5)" valueReference="2024" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5">
+    <ScalarVariable name="der(state.blade1.eta8_dot)" valueReference="2017" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8 time rate">
       <Real derivative="491"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta6)" valueReference="2025" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6">
+    <ScalarVariable name="der(state.blade1.eta9_dot)" valueReference="2018" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9 time rate">
       <Real derivative="492"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta7)" valueReference="2026" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7">
+    <ScalarVariable name="der(state.blade1.eta10_dot)" valueReference="2019" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10 time rate">
       <Real derivative="493"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta8)" valueReference="2027" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8">
+    <ScalarVariable name="der(state.blade2.eta1)" valueReference="2020" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1">
       <Real derivative="494"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta9)" valueReference="2028" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9">
+    <ScalarVariable name="der(state.blade2.eta2)" valueReference="2021" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2">
       <Real derivative="495"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta10)" valueReference="2029" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10">
+    <ScalarVariable name="der(state.blade2.eta3)" valueReference="2022" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3">
       <Real derivative="496"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta1_dot)" valueReference="2030" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade2.eta4)" valueReference="2023" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4">
       <Real derivative="497"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta2_dot)" valueReference="2031" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade2.eta5)" valueReference="2024" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5">
       <Real derivative="498"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta3_dot)" valueReference="2032" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade2.eta6)" valueReference="2025" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6">
       <Real derivative="499"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta4_dot)" valueReference="2033" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade2.eta7)" valueReference="2026" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7">
       <Real derivative="500"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta5_dot)" valueReference="2034" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade2.eta8)" valueReference="2027" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8">
       <Real derivative="501"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta6_dot)" valueReference="2035" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade2.eta9)" valueReference="2028" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9">
       <Real derivative="502"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta7_dot)" valueReference="2036" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade2.eta10)" valueReference="2029" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10">
       <Real derivative="503"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta8_dot)" valueReference="2037" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade2.eta1_dot)" valueReference="2030" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1 time rate">
       <Real derivative="504"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta9_dot)" valueReference="2038" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade2.eta2_dot)" valueReference="2031" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2 time rate">
       <Real derivative="505"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta10_dot)" valueReference="2039" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade2.eta3_dot)" valueReference="2032" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3 time rate">
       <Real derivative="506"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta1)" valueReference="2040" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1">
+    <ScalarVariable name="der(state.blade2.eta4_dot)" valueReference="2033" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4 time rate">
       <Real derivative="507"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta2)" valueReference="2041" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2">
+    <ScalarVariable name="der(state.blade2.eta5_dot)" valueReference="2034" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5 time rate">
       <Real derivative="508"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta3)" valueReference="2042" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3">
+    <ScalarVariable name="der(state.blade2.eta6_dot)" valueReference="2035" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6 time rate">
       <Real derivative="509"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta4)" valueReference="2043" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4">
+    <ScalarVariable name="der(state.blade2.eta7_dot)" valueReference="2036" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7 time rate">
       <Real derivative="510"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta5)" valueReference="2044" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5">
+    <ScalarVariable name="der(state.blade2.eta8_dot)" valueReference="2037" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8 time rate">
       <Real derivative="511"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta6)" valueReference="2045" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6">
+    <ScalarVariable name="der(state.blade2.eta9_dot)" valueReference="2038" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9 time rate">
       <Real derivative="512"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta7)" valueReference="2046" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7">
+    <ScalarVariable name="der(state.blade2.eta10_dot)" valueReference="2039" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10 time rate">
       <Real derivative="513"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta8)" valueReference="2047" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8">
+    <ScalarVariable name="der(state.blade3.eta1)" valueReference="2040" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1">
       <Real derivative="514"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta9)" valueReference="2048" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9">
+    <ScalarVariable name="der(state.blade3.eta2)" valueReference="2041" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2">
       <Real derivative="515"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta10)" valueReference="2049" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10">
+    <ScalarVariable name="der(state.blade3.eta3)" valueReference="2042" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3">
       <Real derivative="516"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta1_dot)" valueReference="2050" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade3.eta4)" valueReference="2043" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4">
       <Real derivative="517"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta2_dot)" valueReference="2051" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade3.eta5)" valueReference="2044" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5">
       <Real derivative="518"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta3_dot)" valueReference="2052" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade3.eta6)" valueReference="2045" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6">
       <Real derivative="519"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta4_dot)" valueReference="2053" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade3.eta7)" valueReference="2046" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7">
       <Real derivative="520"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta5_dot)" valueReference="2054" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade3.eta8)" valueReference="2047" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8">
       <Real derivative="521"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta6_dot)" valueReference="2055" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade3.eta9)" valueReference="2048" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9">
       <Real derivative="522"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta7_dot)" valueReference="2056" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade3.eta10)" valueReference="2049" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10">
       <Real derivative="523"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta8_dot)" valueReference="2057" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade3.eta1_dot)" valueReference="2050" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1 time rate">
       <Real derivative="524"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta9_dot)" valueReference="2058" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade3.eta2_dot)" valueReference="2051" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2 time rate">
       <Real derivative="525"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta10_dot)" valueReference="2059" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade3.eta3_dot)" valueReference="2052" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3 time rate">
       <Real derivative="526"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta1)" valueReference="2060" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1">
+    <ScalarVariable name="der(state.blade3.eta4_dot)" valueReference="2053" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4 time rate">
       <Real derivative="527"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta2)" valueReference="2061" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2">
+    <ScalarVariable name="der(state.blade3.eta5_dot)" valueReference="2054" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5 time rate">
       <Real derivative="528"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta3)" valueReference="2062" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3">
+    <ScalarVariable name="der(state.blade3.eta6_dot)" valueReference="2055" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6 time rate">
       <Real derivative="529"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta4)" valueReference="2063" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4">
+    <ScalarVariable name="der(state.blade3.eta7_dot)" valueReference="2056" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7 time rate">
       <Real derivative="530"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta5)" valueReference="2064" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5">
+    <ScalarVariable name="der(state.blade3.eta8_dot)" valueReference="2057" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8 time rate">
       <Real derivative="531"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta6)" valueReference="2065" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6">
+    <ScalarVariable name="der(state.blade3.eta9_dot)" valueReference="2058" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9 time rate">
       <Real derivative="532"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta7)" valueReference="2066" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7">
+    <ScalarVariable name="der(state.blade3.eta10_dot)" valueReference="2059" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10 time rate">
       <Real derivative="533"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta8)" valueReference="2067" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8">
+    <ScalarVariable name="der(state.blade4.eta1)" valueReference="2060" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1">
       <Real derivative="534"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta9)" valueReference="2068" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9">
+    <ScalarVariable name="der(state.blade4.eta2)" valueReference="2061" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2">
       <Real derivative="535"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta10)" valueReference="2069" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10">
+    <ScalarVariable name="der(state.blade4.eta3)" valueReference="2062" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3">
       <Real derivative="536"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta1_dot)" valueReference="2070" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade4.eta4)" valueReference="2063" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4">
       <Real derivative="537"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta2_dot)" valueReference="2071" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade4.eta5)" valueReference="2064" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5">
       <Real derivative="538"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta3_dot)" valueReference="2072" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade4.eta6)" valueReference="2065" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6">
       <Real derivative="539"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta4_dot)" valueReference="2073" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade4.eta7)" valueReference="2066" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7">
       <Real derivative="540"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta5_dot)" valueReference="2074" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade4.eta8)" valueReference="2067" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8">
       <Real derivative="541"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta6_dot)" valueReference="2075" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade4.eta9)" valueReference="2068" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9">
       <Real derivative="542"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta7_dot)" valueReference="2076" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade4.eta10)" valueReference="2069" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10">
       <Real derivative="543"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta8_dot)" valueReference="2077" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade4.eta1_dot)" valueReference="2070" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1 time rate">
       <Real derivative="544"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta9_dot)" valueReference="2078" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade4.eta2_dot)" valueReference="2071" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2 time rate">
       <Real derivative="545"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta10_dot)" valueReference="2079" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade4.eta3_dot)" valueReference="2072" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3 time rate">
       <Real derivative="546"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda0)" valueReference="2080" causality="local" variability="continuous" initial="calculated" description="Time derivative of: mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
+    <ScalarVariable name="der(state.blade4.eta4_dot)" valueReference="2073" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4 time rate">
       <Real derivative="547"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda1s)" valueReference="2081" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
+    <ScalarVariable name="der(state.blade4.eta5_dot)" valueReference="2074" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5 time rate">
       <Real derivative="548"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda1c)" valueReference="2082" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
+    <ScalarVariable name="der(state.blade4.eta6_dot)" valueReference="2075" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6 time rate">
       <Real derivative="549"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta7_dot)" valueReference="2076" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7 time rate">
+      <Real derivative="550"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta8_dot)" valueReference="2077" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8 time rate">
+      <Real derivative="551"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta9_dot)" valueReference="2078" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9 time rate">
+      <Real derivative="552"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta10_dot)" valueReference="2079" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10 time rate">
+      <Real derivative="553"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda0)" valueReference="2080" causality="local" variability="continuous" initial="calculated" description="Time derivative of: mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
+      <Real derivative="554"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda1s)" valueReference="2081" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
+      <Real derivative="555"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda1c)" valueReference="2082" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
+      <Real derivative="556"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.azimuth)" valueReference="2083" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 azimuth, not wrapped">
-      <Real unit="rad/s" derivative="550"/>
+      <Real unit="rad/s" derivative="557"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
@@ -1971,15 +1990,15 @@
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="551"/>
-      <Unknown index="552"/>
-      <Unknown index="553"/>
-      <Unknown index="554"/>
-      <Unknown index="555"/>
-      <Unknown index="556"/>
-      <Unknown index="557"/>
       <Unknown index="558"/>
       <Unknown index="559"/>
       <Unknown index="560"/>
@@ -2057,13 +2076,15 @@
       <Unknown index="632"/>
       <Unknown index="633"/>
       <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
@@ -2664,6 +2685,13 @@
       <Unknown index="632"/>
       <Unknown index="633"/>
       <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -32,6 +32,9 @@
     <Unit name="kg/m3">
       <BaseUnit kg="1" m="-3"/>
     </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
     </Unit>
@@ -57,6 +60,7 @@
     <Float64Type name="AngularAcceleration" quantity="AngularAcceleration" unit="rad/s2"/>
     <Float64Type name="Time" quantity="Time" unit="s"/>
     <Float64Type name="Density" quantity="Density" unit="kg/m3"/>
+    <Float64Type name="MomentOfInertia" quantity="MomentOfInertia" unit="kg.m2"/>
     <Float64Type name="Force" quantity="Force" unit="N"/>
     <Float64Type name="Torque" quantity="Torque" unit="N.m"/>
     <Float64Type name="Power" quantity="Power" unit="W"/>
@@ -75,12 +79,14 @@
     <Int32 name="n_modes" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="Coupled blade modes kept (the paper: 8)" min="1" max="10" start="8"/>
     <Float64 name="azimuth_step" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="Internal fixed integration step as an azimuth increment" declaredType="Angle" min="0.0001" max="0.2" start="0.08726646259971647"/>
     <Float64 name="rho" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="Air density" declaredType="Density" min="0.01" max="2" start="1.225"/>
-    <Float64 name="omega" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Rotor speed; 0 takes the case's" declaredType="AngularVelocity" min="0" max="1000" start="0"/>
+    <Float64 name="omega_ref" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="Reference rotor speed (the blade's modes, mu, the inflow and CT are by it); 0 takes the case's" declaredType="AngularVelocity" min="0" max="1000" start="0"/>
     <String name="log_file" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="MCAP time-history log path (Co-Simulation; trim mode also writes &lt;stem&gt;.floquet.json beside it); empty: no log">
       <Start value=""/>
     </String>
     <Float64 name="log_interval" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="Time between log records (at the first communication point on or after each multiple); 0: every communication point" declaredType="Time" min="0" max="1000000" start="0"/>
     <Int32 name="section_analysis" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Analysis of the case's box sections (case: each section's own `analysis` key; thin-walled; finite-element: meshed ply by ply): 0 = case, 1 = thin-walled, 2 = finite-element" min="0" max="2" start="0"/>
+    <Int32 name="speed_control" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Rotor speed: prescribed by the inputs omega and omega_dot, or the drivetrain's state driven by engine_torque (Co-Simulation): 1 = prescribed, 2 = drivetrain" min="1" max="2" start="1"/>
+    <Float64 name="drivetrain_inertia" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="The drivetrain's inertia about the shaft, the blades' not included (speed_control = drivetrain)" declaredType="MomentOfInertia" min="0" max="10000000" start="0"/>
     <Float64 name="theta0" valueReference="100" causality="input" variability="continuous" description="collective pitch at 0.75 R, + nose up, blade frame, rad" declaredType="Angle" min="-0.5" max="0.5" start="0.13962634015954636"/>
     <Float64 name="theta1c" valueReference="101" causality="input" variability="continuous" description="lateral cyclic pitch, the cos psi coefficient, rad" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
     <Float64 name="theta1s" valueReference="102" causality="input" variability="continuous" description="longitudinal cyclic pitch, the sin psi coefficient, rad" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
@@ -99,6 +105,9 @@
     <Float64 name="pdot_hub" valueReference="115" causality="input" variability="continuous" description="hub roll acceleration, + right-handed about +x_H, hub frame H, rad/s2" declaredType="AngularAcceleration" min="-20" max="20" start="0"/>
     <Float64 name="qdot_hub" valueReference="116" causality="input" variability="continuous" description="hub pitch acceleration, + right-handed about +y_H, hub frame H, rad/s2" declaredType="AngularAcceleration" min="-20" max="20" start="0"/>
     <Float64 name="rdot_hub" valueReference="117" causality="input" variability="continuous" description="hub yaw acceleration, + right-handed about +z_H, hub frame H, rad/s2" declaredType="AngularAcceleration" min="-20" max="20" start="0"/>
+    <Float64 name="omega" valueReference="118" causality="input" variability="continuous" description="prescribed rotor speed relative to the hub (0: the reference speed), changing at omega_dot from when it is set, rad/s" declaredType="AngularVelocity" min="0" max="1000" start="0"/>
+    <Float64 name="omega_dot" valueReference="119" causality="input" variability="continuous" description="rate of the prescribed rotor speed, rad/s2" declaredType="AngularAcceleration" min="-100" max="100" start="0"/>
+    <Float64 name="engine_torque" valueReference="120" causality="input" variability="continuous" description="engine torque on the shaft, with a drivetrain, + driving the rotor, N.m" declaredType="Torque" min="-10000000" max="10000000" start="0"/>
     <Float64 name="hub.Fx" valueReference="200" causality="output" variability="continuous" initial="calculated" description="hub force along x_H, + aft, hub frame H, N" declaredType="Force"/>
     <Float64 name="hub.Fy" valueReference="201" causality="output" variability="continuous" initial="calculated" description="hub force along y_H, + starboard, hub frame H, N" declaredType="Force"/>
     <Float64 name="hub.Fz" valueReference="202" causality="output" variability="continuous" initial="calculated" description="hub force along z_H, + up (thrust), hub frame H, N" declaredType="Force"/>
@@ -108,13 +117,15 @@
     <Float64 name="CT" valueReference="206" causality="output" variability="continuous" initial="calculated" description="thrust coefficient Fz / (rho pi R^2 (Omega R)^2), + up, hub frame H, dimensionless"/>
     <Float64 name="power" valueReference="207" causality="output" variability="continuous" initial="calculated" description="shaft power, torque Omega, + when the rotor absorbs power, W" declaredType="Power"/>
     <Float64 name="torque" valueReference="208" causality="output" variability="continuous" initial="calculated" description="shaft torque driving the rotor, -Mz, + when the rotor absorbs power, N.m" declaredType="Torque"/>
-    <Float64 name="inflow.lambda0" valueReference="209" causality="output" variability="continuous" initial="calculated" description="mean induced inflow ratio, by Omega R, + down through the disk, dimensionless"/>
-    <Float64 name="inflow.lambda1s" valueReference="210" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless"/>
-    <Float64 name="inflow.lambda1c" valueReference="211" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless"/>
-    <Float64 name="blade1.tip_flap" valueReference="212" causality="output" variability="continuous" initial="calculated" description="tip out-of-plane deflection, + up (w), blade frame, m" declaredType="Length"/>
-    <Float64 name="blade1.tip_lag" valueReference="213" causality="output" variability="continuous" initial="calculated" description="tip in-plane deflection, + lagging back (-v), blade frame, m" declaredType="Length"/>
-    <Float64 name="blade1.tip_twist" valueReference="214" causality="output" variability="continuous" initial="calculated" description="tip elastic twist, + nose up (phi), blade frame, rad" declaredType="Angle"/>
-    <Float64 name="azimuth" valueReference="215" causality="output" variability="continuous" initial="calculated" description="blade 1 azimuth psi in [0, 2 pi), 0 aft, + counter-clockwise seen from above, hub frame H, rad" declaredType="Angle"/>
+    <Float64 name="rotor_speed" valueReference="209" causality="output" variability="continuous" initial="calculated" description="rotor speed relative to the hub in force: the prescribed omega or the drivetrain's state, rad/s" declaredType="AngularVelocity"/>
+    <Float64 name="polar_inertia" valueReference="210" causality="output" variability="continuous" initial="calculated" description="the blades' polar moment of inertia about the shaft, int m r^2 dx, kg.m2" declaredType="MomentOfInertia"/>
+    <Float64 name="inflow.lambda0" valueReference="211" causality="output" variability="continuous" initial="calculated" description="mean induced inflow ratio, by Omega R, + down through the disk, dimensionless"/>
+    <Float64 name="inflow.lambda1s" valueReference="212" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless"/>
+    <Float64 name="inflow.lambda1c" valueReference="213" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless"/>
+    <Float64 name="blade1.tip_flap" valueReference="214" causality="output" variability="continuous" initial="calculated" description="tip out-of-plane deflection, + up (w), blade frame, m" declaredType="Length"/>
+    <Float64 name="blade1.tip_lag" valueReference="215" causality="output" variability="continuous" initial="calculated" description="tip in-plane deflection, + lagging back (-v), blade frame, m" declaredType="Length"/>
+    <Float64 name="blade1.tip_twist" valueReference="216" causality="output" variability="continuous" initial="calculated" description="tip elastic twist, + nose up (phi), blade frame, rad" declaredType="Angle"/>
+    <Float64 name="azimuth" valueReference="217" causality="output" variability="continuous" initial="calculated" description="blade 1 azimuth psi in [0, 2 pi), 0 aft, + counter-clockwise seen from above, hub frame H, rad" declaredType="Angle"/>
     <Float64 name="trim.theta0" valueReference="300" causality="calculatedParameter" variability="fixed" initial="calculated" description="trimmed collective pitch at 0.75 R, + nose up, blade frame, rad" declaredType="Angle"/>
     <Float64 name="trim.theta1c" valueReference="301" causality="calculatedParameter" variability="fixed" initial="calculated" description="trimmed lateral cyclic pitch, the cos psi coefficient, rad" declaredType="Angle"/>
     <Float64 name="trim.theta1s" valueReference="302" causality="calculatedParameter" variability="fixed" initial="calculated" description="trimmed longitudinal cyclic pitch, the sin psi coefficient, rad" declaredType="Angle"/>
@@ -722,6 +733,8 @@
     <Output valueReference="213"/>
     <Output valueReference="214"/>
     <Output valueReference="215"/>
+    <Output valueReference="216"/>
+    <Output valueReference="217"/>
     <ContinuousStateDerivative valueReference="2000"/>
     <ContinuousStateDerivative valueReference="2001"/>
     <ContinuousStateDerivative valueReference="2002"/>
@@ -822,6 +835,8 @@
     <InitialUnknown valueReference="213"/>
     <InitialUnknown valueReference="214"/>
     <InitialUnknown valueReference="215"/>
+    <InitialUnknown valueReference="216"/>
+    <InitialUnknown valueReference="217"/>
     <InitialUnknown valueReference="300"/>
     <InitialUnknown valueReference="301"/>
     <InitialUnknown valueReference="302"/>

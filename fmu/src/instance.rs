@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use flexrotor::aero::AeroModel;
 use flexrotor::log::table::FloquetField;
 use flexrotor::names::FmuCoded;
-use flexrotor::sim::{InflowModel, Rotor, RotorInputs, RotorOutputs, Start};
+use flexrotor::sim::{InflowModel, Rotor, RotorInputs, RotorOutputs, RotorSpeed, Start};
 use flexrotor::stability::rotor::{self as rotor_stability, EigenvalueEntry, RotorOptions};
 use flexrotor::trim::coupled::TrimProblem;
 use flexrotor::trim::solver::NewtonOptions;
@@ -17,7 +17,7 @@ use crate::parameters::{Parameters, Value, check_real};
 use crate::problem::Problem;
 use crate::run_log::{LogSlot, RunDescription, RunLog, floquet_path, write_floquet};
 use crate::snapshot::Saved;
-use crate::variables::{DERIVATIVE_VR, INPUTS, Kind, MAX_BLADES, MAX_MODES, OUTPUTS, STATE_SLOTS, STATE_VR, TRIM_RESULTS, floquet_slot, vr};
+use crate::variables::{DERIVATIVE_VR, INPUT_COUNT, INPUTS, Kind, MAX_BLADES, MAX_MODES, OUTPUTS, STATE_SLOTS, STATE_VR, TRIM_RESULTS, floquet_slot, vr};
 
 /// Which FMI interface the instance serves.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -73,8 +73,9 @@ pub struct Instance {
     resources: Option<PathBuf>,
     phase: Phase,
     parameters: Parameters,
-    /// The inputs, in the variable table's ([`INPUTS`]) order.
-    inputs: [f64; RotorInputs::FIELDS.len()],
+    /// The inputs, in the variable table's ([`INPUTS`]) order: the marching model's, then the
+    /// rotor speed's.
+    inputs: [f64; INPUT_COUNT],
     start_time: f64,
     rotor: Option<Rotor>,
     /// The parameters the rotor was built with.
@@ -267,6 +268,9 @@ impl Instance {
                 )));
             }
             let blades = case.rotor.as_ref().map_or(0, |r| r.blades);
+            if options.drivetrain_inertia.is_some() {
+                return Err(Problem::error("`speed_control` = drivetrain: Model Exchange has no slot for the drivetrain's rotor speed (use Co-Simulation)"));
+            }
             if blades > MAX_BLADES {
                 return Err(Problem::error(format!(
                     "`case` = \"{}\": {blades} blades; Model Exchange holds at most {MAX_BLADES} (use Co-Simulation)",
@@ -299,7 +303,7 @@ impl Instance {
         let problem = TrimProblem::from_case(case, mu, options.density, options.modes).map_err(|e| at(&e))?;
         let trim = problem.solve(&NewtonOptions::tools()).map_err(|e| at(&e))?;
         rotor.start_from_trim(&trim).map_err(sim_error("starting from the trim"))?;
-        self.inputs = rotor.inputs().to_array();
+        self.inputs[..RotorInputs::FIELDS.len()].copy_from_slice(&rotor.inputs().to_array());
         self.trim = TRIM_RESULTS.iter().map(|c| c.quantity.of_controls(&trim.controls).unwrap_or(0.0)).collect();
         let stability = RotorOptions { inflow_states: [options.inflow == InflowModel::PittPeters; 3], ..RotorOptions::default() };
         let analysis = rotor_stability::analyse(problem.rotor(), &trim, &stability)
@@ -316,9 +320,15 @@ impl Instance {
     }
 
     fn apply_inputs(&mut self) -> Result<(), Problem> {
-        let inputs = RotorInputs::from_array(self.inputs);
+        let (inputs, speed) = split_inputs(&self.inputs);
         if let Some(rotor) = self.rotor.as_mut() {
             rotor.set_inputs(&inputs).map_err(sim_error("inputs"))?;
+            let speed = match (speed, rotor.options().drivetrain_inertia) {
+                ([_, _, torque], Some(_)) => RotorSpeed::Engine { torque },
+                ([0.0, omega_dot, _], None) => RotorSpeed::Prescribed { omega: rotor.omega(), omega_dot },
+                ([omega, omega_dot, _], None) => RotorSpeed::Prescribed { omega, omega_dot },
+            };
+            rotor.set_speed(speed).map_err(sim_error("inputs"))?;
         }
         self.outputs = None;
         Ok(())
@@ -639,7 +649,7 @@ impl Instance {
     pub fn deserialize(&mut self, bytes: &[u8]) -> Result<(), Problem> {
         let bad = |what: &str| Problem::error(format!("deSerializeFMUstate: {what}"));
         let saved = Saved::from_bytes(bytes)?;
-        let inputs: [f64; RotorInputs::FIELDS.len()] = saved.inputs.try_into().map_err(|_| bad("inputs"))?;
+        let inputs: [f64; INPUT_COUNT] = saved.inputs.try_into().map_err(|_| bad("inputs"))?;
         if saved.trim.len() != TRIM_RESULTS.len() {
             return Err(bad("trim results"));
         }
@@ -677,7 +687,14 @@ fn unknown(kind: &str, vr: u32) -> Problem {
 
 /// The hub's in-plane speed (m/s) of the inputs `inputs` (in [`INPUTS`] order): the airspeed's
 /// and the hub velocity's ([`RotorInputs::hub_velocity`]).
-fn in_plane_speed(inputs: &[f64; RotorInputs::FIELDS.len()]) -> f64 {
-    let [u, v, _] = RotorInputs::from_array(*inputs).hub_velocity();
+fn in_plane_speed(inputs: &[f64; INPUT_COUNT]) -> f64 {
+    let [u, v, _] = split_inputs(inputs).0.hub_velocity();
     u.hypot(v)
+}
+
+/// The inputs in [`INPUTS`] order as the marching model's and the rotor speed's
+/// (`omega`, `omega_dot`, `engine_torque`).
+fn split_inputs(inputs: &[f64; INPUT_COUNT]) -> (RotorInputs, [f64; 3]) {
+    let (rotor, speed) = inputs.split_at(RotorInputs::FIELDS.len());
+    (RotorInputs::from_array(rotor.try_into().expect("the model's inputs come first")), speed.try_into().expect("then the speed's three"))
 }

@@ -9,7 +9,7 @@ use flexrotor::aero::AeroModel;
 use flexrotor::case::Case;
 use flexrotor::names::FmuCoded;
 use flexrotor::section::SectionMethod;
-use flexrotor::sim::{InflowModel, SimOptions, Start};
+use flexrotor::sim::{InflowModel, SimOptions, SpeedControl, Start};
 
 use crate::problem::Problem;
 use crate::snapshot::{Reader, Writer};
@@ -163,13 +163,13 @@ impl Parameters {
         self.choice(vr::MODE)
     }
 
-    /// The case these parameters name, with `section_analysis` and `omega` applied.
+    /// The case these parameters name, with `section_analysis` and `omega_ref` applied.
     pub fn case(&self, resources: Option<&Path>) -> Result<Case, Problem> {
         let mut case = resolve_case(self.case_name(), resources)?;
         if let Some(code) = self.integer(vr::SECTION_ANALYSIS).filter(|&c| c != 0) {
             case = case.with_section_method(SectionMethod::from_fmu_code(code).map_err(|e| Problem::error(e.to_string()))?);
         }
-        let omega = self.real_or_zero(vr::OMEGA);
+        let omega = self.real_or_zero(vr::OMEGA_REF);
         if omega > 0.0 {
             case.blade.omega = omega;
         }
@@ -178,7 +178,7 @@ impl Parameters {
 
     /// The marching model's options.
     pub fn sim_options(&self) -> Result<SimOptions, Problem> {
-        let omega = self.real_or_zero(vr::OMEGA);
+        let omega = self.real_or_zero(vr::OMEGA_REF);
         Ok(SimOptions {
             modes: self.n_modes(),
             aero: self.choice::<AeroModel>(vr::AERO)?,
@@ -186,7 +186,7 @@ impl Parameters {
             azimuth_step: self.real_or_zero(vr::AZIMUTH_STEP),
             density: self.real_or_zero(vr::RHO),
             omega: (omega > 0.0).then_some(omega),
-            drivetrain_inertia: None,
+            drivetrain_inertia: (self.choice::<SpeedControl>(vr::SPEED_CONTROL)? == SpeedControl::Drivetrain).then(|| self.real_or_zero(vr::DRIVETRAIN_INERTIA)),
         })
     }
 }

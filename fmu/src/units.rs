@@ -20,7 +20,7 @@ const DEG_PER_RAD: f64 = 180.0 / std::f64::consts::PI;
 const RPM_PER_RAD_S: f64 = 30.0 / std::f64::consts::PI;
 
 /// Every unit the variable table uses.
-pub const UNITS: [Unit; 13] = [
+pub const UNITS: [Unit; 14] = [
     Unit { name: "rad", quantity: "Angle", base: [0, 0, 0, 1], display: &[("deg", DEG_PER_RAD)] },
     Unit { name: "rad/s", quantity: "AngularVelocity", base: [0, 0, -1, 1], display: &[("deg/s", DEG_PER_RAD), ("rpm", RPM_PER_RAD_S)] },
     Unit { name: "m", quantity: "Length", base: [0, 1, 0, 0], display: &[] },
@@ -29,6 +29,7 @@ pub const UNITS: [Unit; 13] = [
     Unit { name: "rad/s2", quantity: "AngularAcceleration", base: [0, 0, -2, 1], display: &[("deg/s2", DEG_PER_RAD)] },
     Unit { name: "s", quantity: "Time", base: [0, 0, 1, 0], display: &[] },
     Unit { name: "kg/m3", quantity: "Density", base: [1, -3, 0, 0], display: &[] },
+    Unit { name: "kg.m2", quantity: "MomentOfInertia", base: [1, 2, 0, 0], display: &[] },
     Unit { name: "N", quantity: "Force", base: [1, 1, -2, 0], display: &[] },
     Unit { name: "N.m", quantity: "Torque", base: [1, 2, -2, 0], display: &[] },
     Unit { name: "W", quantity: "Power", base: [1, 2, -3, 0], display: &[] },

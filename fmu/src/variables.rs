@@ -12,9 +12,10 @@ use std::borrow::Cow;
 use std::sync::LazyLock;
 
 use flexrotor::aero::AeroModel;
+use flexrotor::log::table::SPEED_INPUTS;
 use flexrotor::log::table::{CHANNELS, Channel, FLOQUET_FIELDS, FloquetField, Group};
 use flexrotor::names::FmuCoded;
-use flexrotor::sim::{INFLOW_STATES, InflowModel, RotorInputs, Start};
+use flexrotor::sim::{INFLOW_STATES, InflowModel, RotorInputs, SpeedControl, Start};
 
 /// What a variable is to the importer (FMI 2.0 section 2.2.7, FMI 3.0 section 2.4.7.4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -142,6 +143,9 @@ pub const MODE: Choices = Start::CODES;
 pub const AERO: Choices = AeroModel::CODES;
 /// `inflow`: rotor inflow model (`flexrotor::sim::InflowModel`).
 pub const INFLOW: Choices = InflowModel::CODES;
+/// `speed_control`: the rotor speed prescribed or the drivetrain's state
+/// (`flexrotor::sim::SpeedControl`).
+pub const SPEED_CONTROL: Choices = SpeedControl::CODES;
 
 /// `section_analysis`: how the case's box sections are computed: as each section's own
 /// `analysis` key says (0), or all by one of `flexrotor::section::SectionMethod`'s choices,
@@ -173,15 +177,20 @@ pub mod vr {
     pub const AZIMUTH_STEP: u32 = 6;
     /// `rho` (kg/m^3).
     pub const RHO: u32 = 7;
-    /// `omega` (rad/s).
-    pub const OMEGA: u32 = 8;
+    /// `omega_ref` (rad/s).
+    pub const OMEGA_REF: u32 = 8;
     /// `log_file` (string).
     pub const LOG_FILE: u32 = 9;
     /// `log_interval` (s).
     pub const LOG_INTERVAL: u32 = 10;
     /// `section_analysis` (integer, items of [`super::SECTION_ANALYSIS`]).
     pub const SECTION_ANALYSIS: u32 = 11;
-    /// First input, `theta0`; the inputs follow in `RotorInputs::FIELDS` order.
+    /// `speed_control` (integer, items of [`super::SPEED_CONTROL`]).
+    pub const SPEED_CONTROL: u32 = 12;
+    /// `drivetrain_inertia` (kg m^2).
+    pub const DRIVETRAIN_INERTIA: u32 = 13;
+    /// First input, `theta0`; the inputs follow in `RotorInputs::FIELDS` order, then the
+    /// rotor speed's (`flexrotor::log::table::SPEED_INPUTS`).
     pub const FIRST_INPUT: u32 = 100;
     /// First output; the outputs follow in [`super::OUTPUTS`] order.
     pub const FIRST_OUTPUT: u32 = 200;
@@ -209,7 +218,7 @@ const fn real(unit: &'static str, start: f64, min: f64, max: f64) -> Kind {
 }
 
 /// The parameters, set before initialization.
-pub static PARAMETERS: [Variable; 11] = [
+pub static PARAMETERS: [Variable; 13] = [
     parameter(
         "case",
         vr::CASE,
@@ -222,7 +231,7 @@ pub static PARAMETERS: [Variable; 11] = [
     parameter("n_modes", vr::N_MODES, Kind::Integer { start: 8, min: 1, max: MAX_MODES as i32 }, "Coupled blade modes kept (the paper: 8)"),
     parameter("azimuth_step", vr::AZIMUTH_STEP, real("rad", flexrotor::sim::DEFAULT_AZIMUTH_STEP, 1e-4, 0.2), "Internal fixed integration step as an azimuth increment"),
     parameter("rho", vr::RHO, real("kg/m3", 1.225, 0.01, 2.0), "Air density"),
-    parameter("omega", vr::OMEGA, real("rad/s", 0.0, 0.0, 1000.0), "Rotor speed; 0 takes the case's"),
+    parameter("omega_ref", vr::OMEGA_REF, real("rad/s", 0.0, 0.0, 1000.0), "Reference rotor speed (the blade's modes, mu, the inflow and CT are by it); 0 takes the case's"),
     parameter(
         "log_file",
         vr::LOG_FILE,
@@ -241,10 +250,26 @@ pub static PARAMETERS: [Variable; 11] = [
         Kind::Choice { start: "case", choices: SECTION_ANALYSIS },
         "Analysis of the case's box sections (case: each section's own `analysis` key; thin-walled; finite-element: meshed ply by ply)",
     ),
+    parameter(
+        "speed_control",
+        vr::SPEED_CONTROL,
+        Kind::Choice { start: "prescribed", choices: SPEED_CONTROL },
+        "Rotor speed: prescribed by the inputs omega and omega_dot, or the drivetrain's state driven by engine_torque (Co-Simulation)",
+    ),
+    parameter(
+        "drivetrain_inertia",
+        vr::DRIVETRAIN_INERTIA,
+        real("kg.m2", 0.0, 0.0, 1e7),
+        "The drivetrain's inertia about the shaft, the blades' not included (speed_control = drivetrain)",
+    ),
 ];
 
-/// Start value and bounds `(start, min, max)` of each input, in `RotorInputs::FIELDS` order.
-const INPUT_RANGES: [(f64, f64, f64); RotorInputs::FIELDS.len()] = [
+/// The number of inputs: `RotorInputs::FIELDS` and the rotor speed's.
+pub const INPUT_COUNT: usize = RotorInputs::FIELDS.len() + SPEED_INPUTS.len();
+
+/// Start value and bounds `(start, min, max)` of each input, in `RotorInputs::FIELDS` order,
+/// then the rotor speed's.
+const INPUT_RANGES: [(f64, f64, f64); INPUT_COUNT] = [
     (8.0 * DEG, -0.5, 0.5),
     (0.0, -0.5, 0.5),
     (0.0, -0.5, 0.5),
@@ -263,6 +288,9 @@ const INPUT_RANGES: [(f64, f64, f64); RotorInputs::FIELDS.len()] = [
     (0.0, -20.0, 20.0),
     (0.0, -20.0, 20.0),
     (0.0, -20.0, 20.0),
+    (0.0, 0.0, 1000.0),
+    (0.0, -100.0, 100.0),
+    (0.0, -1e7, 1e7),
 ];
 
 /// A table channel as an FMU variable: its name, unit and description with sign and frame.

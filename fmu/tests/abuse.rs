@@ -435,7 +435,7 @@ fn non_finite_inputs_parameters_and_times_answer_error_and_change_nothing() {
     let name = "nan";
     let c = instantiate2(name, fmi2Type_fmi2CoSimulation);
     configure2(c, 0.15);
-    let reals = [vr::AZIMUTH_STEP, vr::RHO, vr::OMEGA, vr::LOG_INTERVAL];
+    let reals = [vr::AZIMUTH_STEP, vr::RHO, vr::OMEGA_REF, vr::LOG_INTERVAL];
     for vr in reals.iter().copied().chain(vr::FIRST_INPUT..vr::FIRST_INPUT + 8) {
         let kept = get2(c, vr);
         for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use flexrotor::aero::AeroModel;
 use flexrotor::case::Case;
-use flexrotor::log::table::{CHANNELS, Channel, Group, Quantity};
+use flexrotor::log::table::{CHANNELS, Channel, Group, Quantity, SPEED_INPUTS};
 use flexrotor::log::{Blades, ChannelSchema, HubLoads, Inputs, RotorState, RunLog, TOPIC_BLADES, TOPIC_HUB_LOADS, TOPIC_INPUTS, TOPIC_ROTOR, flatten};
 use flexrotor::names::FmuCoded;
 use flexrotor::section::SectionMethod;
@@ -39,7 +39,8 @@ fn fmu_variables_are_the_channel_table() {
         assert!(c.sign.is_empty() || v.description.contains(c.sign), "`{}`: the sign is in the description", c.name);
     }
     let inputs: Vec<&str> = INPUTS.iter().map(|v| v.name).collect();
-    assert_eq!(inputs, RotorInputs::FIELDS, "the FMU inputs are the marching model's, in its order");
+    let model: Vec<&str> = RotorInputs::FIELDS.iter().chain(&SPEED_INPUTS).copied().collect();
+    assert_eq!(inputs, model, "the FMU inputs are the marching model's, in its order, then the rotor speed's");
     assert_eq!(OUTPUTS.len() + TRIM_RESULTS.len() + INPUTS.len(), CHANNELS.iter().filter(|c| c.outputs.fmu).count());
 }
 
@@ -223,7 +224,7 @@ fn fmu_and_log_agree(theta0: f64, theta1s: f64, airspeed: f64, inflow: InflowMod
 
     let options = SimOptions { modes: 2, inflow, azimuth_step: 5f64.to_radians(), ..SimOptions::default() };
     let mut rotor = Rotor::new(&Case::resolve("baseline").unwrap(), &options).unwrap();
-    let inputs: Vec<f64> = (0..INPUTS.len() as u32).map(|i| m.real(vr::FIRST_INPUT + i).unwrap()).collect();
+    let inputs: Vec<f64> = (0..RotorInputs::FIELDS.len() as u32).map(|i| m.real(vr::FIRST_INPUT + i).unwrap()).collect();
     rotor.set_inputs(&RotorInputs::from_array(inputs.try_into().unwrap())).unwrap();
     let names = rotor.state_names();
     let state = |rotor: &Rotor, name: &str| rotor.state()[names.iter().position(|n| n == name).unwrap()];
@@ -248,18 +249,21 @@ fn fmu_and_log_agree(theta0: f64, theta1s: f64, airspeed: f64, inflow: InflowMod
 
     let log = RunLog::open(&log_file).unwrap();
     let messages = |topic: &str| -> Vec<Value> { log.iter().map(Result::unwrap).filter(|l| l.topic == topic).map(|l| l.value).collect() };
-    let (hub, rotor_topic, blades) = (messages(TOPIC_HUB_LOADS), messages(TOPIC_ROTOR), messages(TOPIC_BLADES));
+    let (hub, rotor_topic, blades, inputs) = (messages(TOPIC_HUB_LOADS), messages(TOPIC_ROTOR), messages(TOPIC_BLADES), messages(TOPIC_INPUTS));
     assert_eq!((hub.len(), rotor_topic.len(), blades.len()), (steps + 1, steps + 1, steps + 1), "one sample per communication point");
     for (k, outputs) in fmu.iter().enumerate() {
         for (c, fmu_value) in OUTPUTS.iter().zip(outputs) {
-            let message = match c.group.topic() {
-                Some(TOPIC_HUB_LOADS) => &hub[k],
-                Some(TOPIC_ROTOR) if c.outputs.log => &rotor_topic[k],
-                Some(TOPIC_BLADES) | Some(TOPIC_ROTOR) => &blades[k],
+            // The rotor azimuth is logged as blade 1's, the rotor speed as the inputs' `omega`;
+            // the polar inertia, a constant, is not logged.
+            let (message, field) = match (c.group.topic(), c.quantity) {
+                (Some(TOPIC_HUB_LOADS), _) => (&hub[k], c.log_field(0)),
+                (Some(TOPIC_ROTOR), _) if c.outputs.log => (&rotor_topic[k], c.log_field(0)),
+                (_, Quantity::RotorSpeed) => (&inputs[k], "omega".to_string()),
+                (_, Quantity::PolarInertia) => continue,
+                (Some(TOPIC_BLADES), _) => (&blades[k], c.log_field(0)),
+                (Some(TOPIC_ROTOR), _) => (&blades[k], "blade[0].azimuth".to_string()),
                 _ => continue,
             };
-            // The rotor azimuth is logged as blade 1's.
-            let field = if c.outputs.log { c.log_field(0) } else { "blade[0].azimuth".to_string() };
             let logged = flatten(message).into_iter().find(|(f, _)| *f == field).map(|(_, v)| v);
             assert_eq!(logged, Some(flexrotor::log::FlatValue::Number(*fmu_value)), "sample {k}: `{}` vs log `{field}`", c.name);
         }

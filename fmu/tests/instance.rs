@@ -93,7 +93,7 @@ fn non_finite_and_out_of_range_values_are_refused_by_name() {
         let e = p.set_integer(vr, value).unwrap_err();
         assert!(e.message.contains(&format!("`{name}` = {value}")), "{}", e.message);
     }
-    for (vr, value, name) in [(vr::RHO, -1.0, "rho"), (vr::AZIMUTH_STEP, 0.0, "azimuth_step"), (vr::OMEGA, f64::NAN, "omega")] {
+    for (vr, value, name) in [(vr::RHO, -1.0, "rho"), (vr::AZIMUTH_STEP, 0.0, "azimuth_step"), (vr::OMEGA_REF, f64::NAN, "omega_ref")] {
         let e = p.set_real(vr, value).unwrap_err();
         assert!(e.message.contains(&format!("`{name}` = {value}")), "{}", e.message);
     }

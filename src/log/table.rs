@@ -93,6 +93,12 @@ impl Axis {
 pub enum Quantity {
     /// Input `RotorInputs::FIELDS[k]`.
     Input(usize),
+    /// An input of the rotor speed ([`SPEED_INPUTS`]`[k]`, [`crate::sim::RotorSpeed`]).
+    SpeedInput(usize),
+    /// The rotor speed in force ([`RotorOutputs::omega`]).
+    RotorSpeed,
+    /// The rotor's polar moment of inertia ([`RotorOutputs::polar_inertia`]).
+    PolarInertia,
     /// Hub force component ([`HubLoads::force`]).
     HubForce(Axis),
     /// Hub moment component ([`HubLoads::moment`]).
@@ -205,6 +211,8 @@ impl Quantity {
             Quantity::Ct => Some(o.ct),
             Quantity::Power => Some(o.power),
             Quantity::Torque => Some(o.torque),
+            Quantity::RotorSpeed => Some(o.omega),
+            Quantity::PolarInertia => Some(o.polar_inertia),
             Quantity::Inflow(k) => o.inflow.get(k).copied(),
             Quantity::Azimuth if blade == 0 => Some(o.azimuth),
             Quantity::Azimuth => (blade < o.tip.len()).then(|| (o.azimuth + TAU * blade as f64 / o.tip.len() as f64).rem_euclid(TAU)),
@@ -240,6 +248,12 @@ const FMU_JSON_SWEEP: Outputs = Outputs { fmu: true, log: false, trim_json: true
 const JSON_SWEEP: Outputs = Outputs { fmu: false, log: false, trim_json: true, sweep: true };
 const LOG: Outputs = Outputs { fmu: false, log: true, trim_json: false, sweep: false };
 const FMU_JSON: Outputs = Outputs { fmu: true, log: false, trim_json: true, sweep: false };
+const FMU: Outputs = Outputs { fmu: true, log: false, trim_json: false, sweep: false };
+
+/// The names of the rotor speed's inputs, in [`Quantity::SpeedInput`] order: the prescribed
+/// speed `omega` and its rate `omega_dot`, and the drivetrain's `engine_torque`
+/// ([`crate::sim::RotorSpeed`]). The log carries the speed in force as `/inputs` `omega`.
+pub const SPEED_INPUTS: [&str; 3] = ["omega", "omega_dot", "engine_torque"];
 
 /// One output channel.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -306,7 +320,7 @@ const AZIMUTH_SIGN: &str = "0 aft, + counter-clockwise seen from above";
 /// Every channel: the marching model's inputs (in `RotorInputs::FIELDS` order), hub loads,
 /// rotor performance, inflow states (in the state's order), blade response, the rotor azimuth
 /// and the trim results.
-pub static CHANNELS: [Channel; 46] = [
+pub static CHANNELS: [Channel; 51] = [
     channel(RotorInputs::FIELDS[0], Group::Input, Some("rad"), ("collective pitch at 0.75 R", "+ nose up", BLADE), Quantity::Input(0), FMU_LOG),
     channel(RotorInputs::FIELDS[1], Group::Input, Some("rad"), ("lateral cyclic pitch, the cos psi coefficient", "", ""), Quantity::Input(1), FMU_LOG),
     channel(RotorInputs::FIELDS[2], Group::Input, Some("rad"), ("longitudinal cyclic pitch, the sin psi coefficient", "", ""), Quantity::Input(2), FMU_LOG),
@@ -339,6 +353,16 @@ pub static CHANNELS: [Channel; 46] = [
     channel(RotorInputs::FIELDS[15], Group::Input, Some("rad/s2"), ("hub roll acceleration", "+ right-handed about +x_H", H), Quantity::Input(15), FMU_LOG),
     channel(RotorInputs::FIELDS[16], Group::Input, Some("rad/s2"), ("hub pitch acceleration", "+ right-handed about +y_H", H), Quantity::Input(16), FMU_LOG),
     channel(RotorInputs::FIELDS[17], Group::Input, Some("rad/s2"), ("hub yaw acceleration", "+ right-handed about +z_H", H), Quantity::Input(17), FMU_LOG),
+    channel(
+        SPEED_INPUTS[0],
+        Group::Input,
+        Some("rad/s"),
+        ("prescribed rotor speed relative to the hub (0: the reference speed), changing at omega_dot from when it is set", "", ""),
+        Quantity::SpeedInput(0),
+        FMU,
+    ),
+    channel(SPEED_INPUTS[1], Group::Input, Some("rad/s2"), ("rate of the prescribed rotor speed", "", ""), Quantity::SpeedInput(1), FMU),
+    channel(SPEED_INPUTS[2], Group::Input, Some("N.m"), ("engine torque on the shaft, with a drivetrain", "+ driving the rotor", ""), Quantity::SpeedInput(2), FMU),
     channel("hub.Fx", Group::Hub, Some("N"), ("hub force along x_H", "+ aft", H), Quantity::HubForce(Axis::X), EVERY),
     channel("hub.Fy", Group::Hub, Some("N"), ("hub force along y_H", "+ starboard", H), Quantity::HubForce(Axis::Y), EVERY),
     channel("hub.Fz", Group::Hub, Some("N"), ("hub force along z_H", "+ up (thrust)", H), Quantity::HubForce(Axis::Z), EVERY),
@@ -355,6 +379,15 @@ pub static CHANNELS: [Channel; 46] = [
     channel("CT", Group::Rotor, None, ("thrust coefficient Fz / (rho pi R^2 (Omega R)^2)", "+ up", H), Quantity::Ct, FMU_LOG),
     channel("power", Group::Rotor, Some("W"), ("shaft power, torque Omega", "+ when the rotor absorbs power", ""), Quantity::Power, FMU_LOG),
     channel("torque", Group::Rotor, Some("N.m"), ("shaft torque driving the rotor, -Mz", "+ when the rotor absorbs power", ""), Quantity::Torque, FMU_LOG),
+    channel(
+        "rotor_speed",
+        Group::Rotor,
+        Some("rad/s"),
+        ("rotor speed relative to the hub in force: the prescribed omega or the drivetrain's state", "", ""),
+        Quantity::RotorSpeed,
+        FMU,
+    ),
+    channel("polar_inertia", Group::Rotor, Some("kg.m2"), ("the blades' polar moment of inertia about the shaft, int m r^2 dx", "", ""), Quantity::PolarInertia, FMU),
     channel("inflow.lambda0", Group::Inflow, None, ("mean induced inflow ratio, by Omega R", "+ down through the disk", ""), Quantity::Inflow(0), FMU_LOG),
     channel("inflow.lambda1s", Group::Inflow, None, ("induced inflow ratio, r sin psi harmonic (lateral)", "+ more inflow at psi = 90 deg", ""), Quantity::Inflow(1), FMU_LOG),
     channel(

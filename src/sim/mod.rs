@@ -38,6 +38,22 @@ crate::named_option!(InflowModel, "inflow", {
     Frozen => ("frozen", 3, "the Pitt-Peters states held where they start (a prescribed inflow)"),
 });
 
+/// Whether the rotor speed is prescribed or the drivetrain's state (the FMU's
+/// `speed_control`; [`SimOptions::drivetrain_inertia`], [`RotorSpeed`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SpeedControl {
+    /// The rotor speed is an input.
+    #[default]
+    Prescribed,
+    /// The rotor speed is a state driven by the engine torque.
+    Drivetrain,
+}
+
+crate::named_option!(SpeedControl, "speed_control", {
+    Prescribed => ("prescribed", 1, "the rotor speed is an input (omega, omega_dot)"),
+    Drivetrain => ("drivetrain", 2, "the rotor speed is a state of the drivetrain driven by engine_torque"),
+});
+
 /// How a march starts: the CLI's `simulate --start`, the FMU's `mode`, the logs' `start`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Start {
@@ -216,6 +232,8 @@ pub struct RotorOutputs {
     pub torque: f64,
     /// The rotor speed relative to the hub (rad/s).
     pub omega: f64,
+    /// The blades' polar moment of inertia about the shaft (kg m^2, [`Rotor::polar_inertia`]).
+    pub polar_inertia: f64,
     /// Induced inflow states in the state's order `[lambda0, lambda1s, lambda1c]` (by Omega R;
     /// lambda1s the sin psi and lambda1c the cos psi harmonic).
     pub inflow: [f64; 3],

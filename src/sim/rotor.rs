@@ -395,6 +395,7 @@ impl Rotor {
             power: torque * omega,
             torque,
             omega,
+            polar_inertia: self.polar_inertia(),
             hub,
             inflow: [inflow.lambda0, inflow.lambda1s, inflow.lambda1c],
             tip,
