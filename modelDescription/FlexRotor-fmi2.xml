@@ -92,6 +92,21 @@
     <ScalarVariable name="drivetrain_inertia" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="The drivetrain's inertia about the shaft, the blades' not included (speed_control = drivetrain)">
       <Real unit="kg.m2" min="0" max="10000000" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="shaft_tilt_forward" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="The shaft's forward tilt from the body's -z axis, for the body.* loads (+ the shaft's top forward)">
+      <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="shaft_tilt_lateral" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="The shaft's tilt toward starboard, for the body.* loads">
+      <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub_x" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="The hub centre forward of the centre of gravity, body axes, for the body.* loads">
+      <Real unit="m" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub_y" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="The hub centre starboard of the centre of gravity, body axes">
+      <Real unit="m" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hub_z" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="The hub centre below the centre of gravity, body axes (negative: above)">
+      <Real unit="m" min="-100" max="100" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="theta0" valueReference="100" causality="input" variability="continuous" description="collective pitch at 0.75 R, + nose up, blade frame, rad">
       <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0.13962634015954636"/>
     </ScalarVariable>
@@ -173,40 +188,58 @@
     <ScalarVariable name="hub.Mz" valueReference="205" causality="output" variability="continuous" initial="calculated" description="hub moment about the shaft, + right-handed about +z_H: counter-clockwise seen from above, hub frame H, N.m">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="CT" valueReference="206" causality="output" variability="continuous" initial="calculated" description="thrust coefficient Fz / (rho pi R^2 (Omega R)^2), + up, hub frame H, dimensionless">
-      <Real/>
+    <ScalarVariable name="body.X" valueReference="206" causality="output" variability="continuous" initial="calculated" description="rotor force along the body's x at the c.g., + forward, body axes (x forward, y starboard, z down), about the centre of gravity, N">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="power" valueReference="207" causality="output" variability="continuous" initial="calculated" description="shaft power, torque Omega, + when the rotor absorbs power, W">
-      <Real unit="W"/>
+    <ScalarVariable name="body.Y" valueReference="207" causality="output" variability="continuous" initial="calculated" description="rotor force along the body's y at the c.g., + starboard, body axes (x forward, y starboard, z down), about the centre of gravity, N">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="torque" valueReference="208" causality="output" variability="continuous" initial="calculated" description="shaft torque driving the rotor, -Mz, + when the rotor absorbs power, N.m">
+    <ScalarVariable name="body.Z" valueReference="208" causality="output" variability="continuous" initial="calculated" description="rotor force along the body's z at the c.g., + down, body axes (x forward, y starboard, z down), about the centre of gravity, N">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.L" valueReference="209" causality="output" variability="continuous" initial="calculated" description="rotor rolling moment about the c.g., + right-handed about the body's x: rolls the starboard side down, body axes (x forward, y starboard, z down), about the centre of gravity, N.m">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="rotor_speed" valueReference="209" causality="output" variability="continuous" initial="calculated" description="rotor speed relative to the hub in force: the prescribed omega or the drivetrain's state, rad/s">
+    <ScalarVariable name="body.M" valueReference="210" causality="output" variability="continuous" initial="calculated" description="rotor pitching moment about the c.g., + right-handed about the body's y: pitches the nose up, body axes (x forward, y starboard, z down), about the centre of gravity, N.m">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.N" valueReference="211" causality="output" variability="continuous" initial="calculated" description="rotor yawing moment about the c.g., + right-handed about the body's z: yaws the nose to starboard, body axes (x forward, y starboard, z down), about the centre of gravity, N.m">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="CT" valueReference="212" causality="output" variability="continuous" initial="calculated" description="thrust coefficient Fz / (rho pi R^2 (Omega R)^2), + up, hub frame H, dimensionless">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="power" valueReference="213" causality="output" variability="continuous" initial="calculated" description="shaft power, torque Omega, + when the rotor absorbs power, W">
+      <Real unit="W"/>
+    </ScalarVariable>
+    <ScalarVariable name="torque" valueReference="214" causality="output" variability="continuous" initial="calculated" description="shaft torque driving the rotor, -Mz, + when the rotor absorbs power, N.m">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotor_speed" valueReference="215" causality="output" variability="continuous" initial="calculated" description="rotor speed relative to the hub in force: the prescribed omega or the drivetrain's state, rad/s">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <ScalarVariable name="polar_inertia" valueReference="210" causality="output" variability="continuous" initial="calculated" description="the blades' polar moment of inertia about the shaft, int m r^2 dx, kg.m2">
+    <ScalarVariable name="polar_inertia" valueReference="216" causality="output" variability="continuous" initial="calculated" description="the blades' polar moment of inertia about the shaft, int m r^2 dx, kg.m2">
       <Real unit="kg.m2"/>
     </ScalarVariable>
-    <ScalarVariable name="inflow.lambda0" valueReference="211" causality="output" variability="continuous" initial="calculated" description="mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
+    <ScalarVariable name="inflow.lambda0" valueReference="217" causality="output" variability="continuous" initial="calculated" description="mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow.lambda1s" valueReference="212" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
+    <ScalarVariable name="inflow.lambda1s" valueReference="218" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="inflow.lambda1c" valueReference="213" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
+    <ScalarVariable name="inflow.lambda1c" valueReference="219" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
       <Real/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.tip_flap" valueReference="214" causality="output" variability="continuous" initial="calculated" description="tip out-of-plane deflection, + up (w), blade frame, m">
+    <ScalarVariable name="blade1.tip_flap" valueReference="220" causality="output" variability="continuous" initial="calculated" description="tip out-of-plane deflection, + up (w), blade frame, m">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.tip_lag" valueReference="215" causality="output" variability="continuous" initial="calculated" description="tip in-plane deflection, + lagging back (-v), blade frame, m">
+    <ScalarVariable name="blade1.tip_lag" valueReference="221" causality="output" variability="continuous" initial="calculated" description="tip in-plane deflection, + lagging back (-v), blade frame, m">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="blade1.tip_twist" valueReference="216" causality="output" variability="continuous" initial="calculated" description="tip elastic twist, + nose up (phi), blade frame, rad">
+    <ScalarVariable name="blade1.tip_twist" valueReference="222" causality="output" variability="continuous" initial="calculated" description="tip elastic twist, + nose up (phi), blade frame, rad">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="azimuth" valueReference="217" causality="output" variability="continuous" initial="calculated" description="blade 1 azimuth psi in [0, 2 pi), 0 aft, + counter-clockwise seen from above, hub frame H, rad">
+    <ScalarVariable name="azimuth" valueReference="223" causality="output" variability="continuous" initial="calculated" description="blade 1 azimuth psi in [0, 2 pi), 0 aft, + counter-clockwise seen from above, hub frame H, rad">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="trim.theta0" valueReference="300" causality="calculatedParameter" variability="fixed" initial="calculated" description="trimmed collective pitch at 0.75 R, + nose up, blade frame, rad">
@@ -1725,265 +1758,260 @@
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="der(state.blade1.eta1)" valueReference="2000" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1">
-      <Real derivative="474"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta2)" valueReference="2001" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2">
-      <Real derivative="475"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta3)" valueReference="2002" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3">
-      <Real derivative="476"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta4)" valueReference="2003" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4">
-      <Real derivative="477"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta5)" valueReference="2004" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5">
-      <Real derivative="478"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta6)" valueReference="2005" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6">
-      <Real derivative="479"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta7)" valueReference="2006" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7">
-      <Real derivative="480"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta8)" valueReference="2007" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8">
-      <Real derivative="481"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta9)" valueReference="2008" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9">
-      <Real derivative="482"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta10)" valueReference="2009" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10">
-      <Real derivative="483"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta1_dot)" valueReference="2010" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1 time rate">
-      <Real derivative="484"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta2_dot)" valueReference="2011" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2 time rate">
       <Real derivative="485"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta3_dot)" valueReference="2012" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade1.eta2)" valueReference="2001" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2">
       <Real derivative="486"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta4_dot)" valueReference="2013" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade1.eta3)" valueReference="2002" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3">
       <Real derivative="487"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta5_dot)" valueReference="2014" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade1.eta4)" valueReference="2003" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4">
       <Real derivative="488"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta6_dot)" valueReference="2015" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade1.eta5)" valueReference="2004" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5">
       <Real derivative="489"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta7_dot)" valueReference="2016" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade1.eta6)" valueReference="2005" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6">
       <Real derivative="490"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta8_dot)" valueReference="2017" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade1.eta7)" valueReference="2006" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7">
       <Real derivative="491"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta9_dot)" valueReference="2018" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade1.eta8)" valueReference="2007" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8">
       <Real derivative="492"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade1.eta10_dot)" valueReference="2019" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade1.eta9)" valueReference="2008" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9">
       <Real derivative="493"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta1)" valueReference="2020" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1">
+    <ScalarVariable name="der(state.blade1.eta10)" valueReference="2009" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10">
       <Real derivative="494"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta2)" valueReference="2021" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2">
+    <ScalarVariable name="der(state.blade1.eta1_dot)" valueReference="2010" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 1 time rate">
       <Real derivative="495"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta3)" valueReference="2022" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3">
+    <ScalarVariable name="der(state.blade1.eta2_dot)" valueReference="2011" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 2 time rate">
       <Real derivative="496"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta4)" valueReference="2023" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4">
+    <ScalarVariable name="der(state.blade1.eta3_dot)" valueReference="2012" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 3 time rate">
       <Real derivative="497"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta5)" valueReference="2024" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5">
+    <ScalarVariable name="der(state.blade1.eta4_dot)" valueReference="2013" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 4 time rate">
       <Real derivative="498"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta6)" valueReference="2025" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6">
+    <ScalarVariable name="der(state.blade1.eta5_dot)" valueReference="2014" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 5 time rate">
       <Real derivative="499"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta7)" valueReference="2026" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7">
+    <ScalarVariable name="der(state.blade1.eta6_dot)" valueReference="2015" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 6 time rate">
       <Real derivative="500"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta8)" valueReference="2027" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8">
+    <ScalarVariable name="der(state.blade1.eta7_dot)" valueReference="2016" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 7 time rate">
       <Real derivative="501"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta9)" valueReference="2028" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9">
+    <ScalarVariable name="der(state.blade1.eta8_dot)" valueReference="2017" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 8 time rate">
       <Real derivative="502"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta10)" valueReference="2029" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10">
+    <ScalarVariable name="der(state.blade1.eta9_dot)" valueReference="2018" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 9 time rate">
       <Real derivative="503"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta1_dot)" valueReference="2030" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade1.eta10_dot)" valueReference="2019" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 modal displacement 10 time rate">
       <Real derivative="504"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta2_dot)" valueReference="2031" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade2.eta1)" valueReference="2020" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1">
       <Real derivative="505"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta3_dot)" valueReference="2032" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade2.eta2)" valueReference="2021" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2">
       <Real derivative="506"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta4_dot)" valueReference="2033" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade2.eta3)" valueReference="2022" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3">
       <Real derivative="507"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta5_dot)" valueReference="2034" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade2.eta4)" valueReference="2023" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4">
       <Real derivative="508"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta6_dot)" valueReference="2035" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade2.eta5)" valueReference="2024" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5">
       <Real derivative="509"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta7_dot)" valueReference="2036" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade2.eta6)" valueReference="2025" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6">
       <Real derivative="510"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta8_dot)" valueReference="2037" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade2.eta7)" valueReference="2026" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7">
       <Real derivative="511"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta9_dot)" valueReference="2038" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade2.eta8)" valueReference="2027" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8">
       <Real derivative="512"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade2.eta10_dot)" valueReference="2039" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade2.eta9)" valueReference="2028" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9">
       <Real derivative="513"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta1)" valueReference="2040" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1">
+    <ScalarVariable name="der(state.blade2.eta10)" valueReference="2029" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10">
       <Real derivative="514"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta2)" valueReference="2041" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2">
+    <ScalarVariable name="der(state.blade2.eta1_dot)" valueReference="2030" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 1 time rate">
       <Real derivative="515"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta3)" valueReference="2042" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3">
+    <ScalarVariable name="der(state.blade2.eta2_dot)" valueReference="2031" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 2 time rate">
       <Real derivative="516"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta4)" valueReference="2043" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4">
+    <ScalarVariable name="der(state.blade2.eta3_dot)" valueReference="2032" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 3 time rate">
       <Real derivative="517"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta5)" valueReference="2044" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5">
+    <ScalarVariable name="der(state.blade2.eta4_dot)" valueReference="2033" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 4 time rate">
       <Real derivative="518"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta6)" valueReference="2045" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6">
+    <ScalarVariable name="der(state.blade2.eta5_dot)" valueReference="2034" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 5 time rate">
       <Real derivative="519"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta7)" valueReference="2046" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7">
+    <ScalarVariable name="der(state.blade2.eta6_dot)" valueReference="2035" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 6 time rate">
       <Real derivative="520"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta8)" valueReference="2047" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8">
+    <ScalarVariable name="der(state.blade2.eta7_dot)" valueReference="2036" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 7 time rate">
       <Real derivative="521"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta9)" valueReference="2048" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9">
+    <ScalarVariable name="der(state.blade2.eta8_dot)" valueReference="2037" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 8 time rate">
       <Real derivative="522"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta10)" valueReference="2049" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10">
+    <ScalarVariable name="der(state.blade2.eta9_dot)" valueReference="2038" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 9 time rate">
       <Real derivative="523"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta1_dot)" valueReference="2050" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade2.eta10_dot)" valueReference="2039" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 2 modal displacement 10 time rate">
       <Real derivative="524"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta2_dot)" valueReference="2051" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade3.eta1)" valueReference="2040" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1">
       <Real derivative="525"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta3_dot)" valueReference="2052" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade3.eta2)" valueReference="2041" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2">
       <Real derivative="526"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta4_dot)" valueReference="2053" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade3.eta3)" valueReference="2042" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3">
       <Real derivative="527"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta5_dot)" valueReference="2054" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade3.eta4)" valueReference="2043" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4">
       <Real derivative="528"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta6_dot)" valueReference="2055" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade3.eta5)" valueReference="2044" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5">
       <Real derivative="529"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta7_dot)" valueReference="2056" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade3.eta6)" valueReference="2045" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6">
       <Real derivative="530"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta8_dot)" valueReference="2057" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade3.eta7)" valueReference="2046" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7">
       <Real derivative="531"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta9_dot)" valueReference="2058" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade3.eta8)" valueReference="2047" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8">
       <Real derivative="532"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade3.eta10_dot)" valueReference="2059" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade3.eta9)" valueReference="2048" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9">
       <Real derivative="533"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta1)" valueReference="2060" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1">
+    <ScalarVariable name="der(state.blade3.eta10)" valueReference="2049" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10">
       <Real derivative="534"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta2)" valueReference="2061" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2">
+    <ScalarVariable name="der(state.blade3.eta1_dot)" valueReference="2050" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 1 time rate">
       <Real derivative="535"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta3)" valueReference="2062" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3">
+    <ScalarVariable name="der(state.blade3.eta2_dot)" valueReference="2051" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 2 time rate">
       <Real derivative="536"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta4)" valueReference="2063" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4">
+    <ScalarVariable name="der(state.blade3.eta3_dot)" valueReference="2052" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 3 time rate">
       <Real derivative="537"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta5)" valueReference="2064" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5">
+    <ScalarVariable name="der(state.blade3.eta4_dot)" valueReference="2053" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 4 time rate">
       <Real derivative="538"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta6)" valueReference="2065" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6">
+    <ScalarVariable name="der(state.blade3.eta5_dot)" valueReference="2054" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 5 time rate">
       <Real derivative="539"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta7)" valueReference="2066" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7">
+    <ScalarVariable name="der(state.blade3.eta6_dot)" valueReference="2055" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 6 time rate">
       <Real derivative="540"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta8)" valueReference="2067" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8">
+    <ScalarVariable name="der(state.blade3.eta7_dot)" valueReference="2056" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 7 time rate">
       <Real derivative="541"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta9)" valueReference="2068" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9">
+    <ScalarVariable name="der(state.blade3.eta8_dot)" valueReference="2057" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 8 time rate">
       <Real derivative="542"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta10)" valueReference="2069" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10">
+    <ScalarVariable name="der(state.blade3.eta9_dot)" valueReference="2058" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 9 time rate">
       <Real derivative="543"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta1_dot)" valueReference="2070" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1 time rate">
+    <ScalarVariable name="der(state.blade3.eta10_dot)" valueReference="2059" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 3 modal displacement 10 time rate">
       <Real derivative="544"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta2_dot)" valueReference="2071" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2 time rate">
+    <ScalarVariable name="der(state.blade4.eta1)" valueReference="2060" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1">
       <Real derivative="545"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta3_dot)" valueReference="2072" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3 time rate">
+    <ScalarVariable name="der(state.blade4.eta2)" valueReference="2061" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2">
       <Real derivative="546"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta4_dot)" valueReference="2073" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4 time rate">
+    <ScalarVariable name="der(state.blade4.eta3)" valueReference="2062" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3">
       <Real derivative="547"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta5_dot)" valueReference="2074" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5 time rate">
+    <ScalarVariable name="der(state.blade4.eta4)" valueReference="2063" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4">
       <Real derivative="548"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta6_dot)" valueReference="2075" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6 time rate">
+    <ScalarVariable name="der(state.blade4.eta5)" valueReference="2064" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5">
       <Real derivative="549"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta7_dot)" valueReference="2076" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7 time rate">
+    <ScalarVariable name="der(state.blade4.eta6)" valueReference="2065" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6">
       <Real derivative="550"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta8_dot)" valueReference="2077" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8 time rate">
+    <ScalarVariable name="der(state.blade4.eta7)" valueReference="2066" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7">
       <Real derivative="551"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta9_dot)" valueReference="2078" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9 time rate">
+    <ScalarVariable name="der(state.blade4.eta8)" valueReference="2067" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8">
       <Real derivative="552"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.blade4.eta10_dot)" valueReference="2079" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10 time rate">
+    <ScalarVariable name="der(state.blade4.eta9)" valueReference="2068" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9">
       <Real derivative="553"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda0)" valueReference="2080" causality="local" variability="continuous" initial="calculated" description="Time derivative of: mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
+    <ScalarVariable name="der(state.blade4.eta10)" valueReference="2069" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10">
       <Real derivative="554"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda1s)" valueReference="2081" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
+    <ScalarVariable name="der(state.blade4.eta1_dot)" valueReference="2070" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 1 time rate">
       <Real derivative="555"/>
     </ScalarVariable>
-    <ScalarVariable name="der(state.lambda1c)" valueReference="2082" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
+    <ScalarVariable name="der(state.blade4.eta2_dot)" valueReference="2071" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 2 time rate">
       <Real derivative="556"/>
     </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta3_dot)" valueReference="2072" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 3 time rate">
+      <Real derivative="557"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta4_dot)" valueReference="2073" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 4 time rate">
+      <Real derivative="558"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta5_dot)" valueReference="2074" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 5 time rate">
+      <Real derivative="559"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta6_dot)" valueReference="2075" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 6 time rate">
+      <Real derivative="560"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta7_dot)" valueReference="2076" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 7 time rate">
+      <Real derivative="561"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta8_dot)" valueReference="2077" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 8 time rate">
+      <Real derivative="562"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta9_dot)" valueReference="2078" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 9 time rate">
+      <Real derivative="563"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.blade4.eta10_dot)" valueReference="2079" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 4 modal displacement 10 time rate">
+      <Real derivative="564"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda0)" valueReference="2080" causality="local" variability="continuous" initial="calculated" description="Time derivative of: mean induced inflow ratio, by Omega R, + down through the disk, dimensionless">
+      <Real derivative="565"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda1s)" valueReference="2081" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless">
+      <Real derivative="566"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(state.lambda1c)" valueReference="2082" causality="local" variability="continuous" initial="calculated" description="Time derivative of: induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless">
+      <Real derivative="567"/>
+    </ScalarVariable>
     <ScalarVariable name="der(state.azimuth)" valueReference="2083" causality="local" variability="continuous" initial="calculated" description="Time derivative of: Blade 1 azimuth, not wrapped">
-      <Real unit="rad/s" derivative="557"/>
+      <Real unit="rad/s" derivative="568"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -1997,19 +2025,19 @@
       <Unknown index="50"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="558"/>
-      <Unknown index="559"/>
-      <Unknown index="560"/>
-      <Unknown index="561"/>
-      <Unknown index="562"/>
-      <Unknown index="563"/>
-      <Unknown index="564"/>
-      <Unknown index="565"/>
-      <Unknown index="566"/>
-      <Unknown index="567"/>
-      <Unknown index="568"/>
       <Unknown index="569"/>
       <Unknown index="570"/>
       <Unknown index="571"/>
@@ -2083,13 +2111,19 @@
       <Unknown index="639"/>
       <Unknown index="640"/>
       <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
       <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
@@ -2692,6 +2726,17 @@
       <Unknown index="639"/>
       <Unknown index="640"/>
       <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

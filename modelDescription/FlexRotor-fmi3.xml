@@ -87,6 +87,11 @@
     <Int32 name="section_analysis" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Analysis of the case's box sections (case: each section's own `analysis` key; thin-walled; finite-element: meshed ply by ply): 0 = case, 1 = thin-walled, 2 = finite-element" min="0" max="2" start="0"/>
     <Int32 name="speed_control" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Rotor speed: prescribed by the inputs omega and omega_dot, or the drivetrain's state driven by engine_torque (Co-Simulation): 1 = prescribed, 2 = drivetrain" min="1" max="2" start="1"/>
     <Float64 name="drivetrain_inertia" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="The drivetrain's inertia about the shaft, the blades' not included (speed_control = drivetrain)" declaredType="MomentOfInertia" min="0" max="10000000" start="0"/>
+    <Float64 name="shaft_tilt_forward" valueReference="14" causality="parameter" variability="fixed" initial="exact" description="The shaft's forward tilt from the body's -z axis, for the body.* loads (+ the shaft's top forward)" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
+    <Float64 name="shaft_tilt_lateral" valueReference="15" causality="parameter" variability="fixed" initial="exact" description="The shaft's tilt toward starboard, for the body.* loads" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
+    <Float64 name="hub_x" valueReference="16" causality="parameter" variability="fixed" initial="exact" description="The hub centre forward of the centre of gravity, body axes, for the body.* loads" declaredType="Length" min="-100" max="100" start="0"/>
+    <Float64 name="hub_y" valueReference="17" causality="parameter" variability="fixed" initial="exact" description="The hub centre starboard of the centre of gravity, body axes" declaredType="Length" min="-100" max="100" start="0"/>
+    <Float64 name="hub_z" valueReference="18" causality="parameter" variability="fixed" initial="exact" description="The hub centre below the centre of gravity, body axes (negative: above)" declaredType="Length" min="-100" max="100" start="0"/>
     <Float64 name="theta0" valueReference="100" causality="input" variability="continuous" description="collective pitch at 0.75 R, + nose up, blade frame, rad" declaredType="Angle" min="-0.5" max="0.5" start="0.13962634015954636"/>
     <Float64 name="theta1c" valueReference="101" causality="input" variability="continuous" description="lateral cyclic pitch, the cos psi coefficient, rad" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
     <Float64 name="theta1s" valueReference="102" causality="input" variability="continuous" description="longitudinal cyclic pitch, the sin psi coefficient, rad" declaredType="Angle" min="-0.5" max="0.5" start="0"/>
@@ -114,18 +119,24 @@
     <Float64 name="hub.Mx" valueReference="203" causality="output" variability="continuous" initial="calculated" description="hub rolling moment, + right-handed about +x_H: rolls the starboard side up, hub frame H, N.m" declaredType="Torque"/>
     <Float64 name="hub.My" valueReference="204" causality="output" variability="continuous" initial="calculated" description="hub pitching moment, + right-handed about +y_H: pitches the nose up, hub frame H, N.m" declaredType="Torque"/>
     <Float64 name="hub.Mz" valueReference="205" causality="output" variability="continuous" initial="calculated" description="hub moment about the shaft, + right-handed about +z_H: counter-clockwise seen from above, hub frame H, N.m" declaredType="Torque"/>
-    <Float64 name="CT" valueReference="206" causality="output" variability="continuous" initial="calculated" description="thrust coefficient Fz / (rho pi R^2 (Omega R)^2), + up, hub frame H, dimensionless"/>
-    <Float64 name="power" valueReference="207" causality="output" variability="continuous" initial="calculated" description="shaft power, torque Omega, + when the rotor absorbs power, W" declaredType="Power"/>
-    <Float64 name="torque" valueReference="208" causality="output" variability="continuous" initial="calculated" description="shaft torque driving the rotor, -Mz, + when the rotor absorbs power, N.m" declaredType="Torque"/>
-    <Float64 name="rotor_speed" valueReference="209" causality="output" variability="continuous" initial="calculated" description="rotor speed relative to the hub in force: the prescribed omega or the drivetrain's state, rad/s" declaredType="AngularVelocity"/>
-    <Float64 name="polar_inertia" valueReference="210" causality="output" variability="continuous" initial="calculated" description="the blades' polar moment of inertia about the shaft, int m r^2 dx, kg.m2" declaredType="MomentOfInertia"/>
-    <Float64 name="inflow.lambda0" valueReference="211" causality="output" variability="continuous" initial="calculated" description="mean induced inflow ratio, by Omega R, + down through the disk, dimensionless"/>
-    <Float64 name="inflow.lambda1s" valueReference="212" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless"/>
-    <Float64 name="inflow.lambda1c" valueReference="213" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless"/>
-    <Float64 name="blade1.tip_flap" valueReference="214" causality="output" variability="continuous" initial="calculated" description="tip out-of-plane deflection, + up (w), blade frame, m" declaredType="Length"/>
-    <Float64 name="blade1.tip_lag" valueReference="215" causality="output" variability="continuous" initial="calculated" description="tip in-plane deflection, + lagging back (-v), blade frame, m" declaredType="Length"/>
-    <Float64 name="blade1.tip_twist" valueReference="216" causality="output" variability="continuous" initial="calculated" description="tip elastic twist, + nose up (phi), blade frame, rad" declaredType="Angle"/>
-    <Float64 name="azimuth" valueReference="217" causality="output" variability="continuous" initial="calculated" description="blade 1 azimuth psi in [0, 2 pi), 0 aft, + counter-clockwise seen from above, hub frame H, rad" declaredType="Angle"/>
+    <Float64 name="body.X" valueReference="206" causality="output" variability="continuous" initial="calculated" description="rotor force along the body's x at the c.g., + forward, body axes (x forward, y starboard, z down), about the centre of gravity, N" declaredType="Force"/>
+    <Float64 name="body.Y" valueReference="207" causality="output" variability="continuous" initial="calculated" description="rotor force along the body's y at the c.g., + starboard, body axes (x forward, y starboard, z down), about the centre of gravity, N" declaredType="Force"/>
+    <Float64 name="body.Z" valueReference="208" causality="output" variability="continuous" initial="calculated" description="rotor force along the body's z at the c.g., + down, body axes (x forward, y starboard, z down), about the centre of gravity, N" declaredType="Force"/>
+    <Float64 name="body.L" valueReference="209" causality="output" variability="continuous" initial="calculated" description="rotor rolling moment about the c.g., + right-handed about the body's x: rolls the starboard side down, body axes (x forward, y starboard, z down), about the centre of gravity, N.m" declaredType="Torque"/>
+    <Float64 name="body.M" valueReference="210" causality="output" variability="continuous" initial="calculated" description="rotor pitching moment about the c.g., + right-handed about the body's y: pitches the nose up, body axes (x forward, y starboard, z down), about the centre of gravity, N.m" declaredType="Torque"/>
+    <Float64 name="body.N" valueReference="211" causality="output" variability="continuous" initial="calculated" description="rotor yawing moment about the c.g., + right-handed about the body's z: yaws the nose to starboard, body axes (x forward, y starboard, z down), about the centre of gravity, N.m" declaredType="Torque"/>
+    <Float64 name="CT" valueReference="212" causality="output" variability="continuous" initial="calculated" description="thrust coefficient Fz / (rho pi R^2 (Omega R)^2), + up, hub frame H, dimensionless"/>
+    <Float64 name="power" valueReference="213" causality="output" variability="continuous" initial="calculated" description="shaft power, torque Omega, + when the rotor absorbs power, W" declaredType="Power"/>
+    <Float64 name="torque" valueReference="214" causality="output" variability="continuous" initial="calculated" description="shaft torque driving the rotor, -Mz, + when the rotor absorbs power, N.m" declaredType="Torque"/>
+    <Float64 name="rotor_speed" valueReference="215" causality="output" variability="continuous" initial="calculated" description="rotor speed relative to the hub in force: the prescribed omega or the drivetrain's state, rad/s" declaredType="AngularVelocity"/>
+    <Float64 name="polar_inertia" valueReference="216" causality="output" variability="continuous" initial="calculated" description="the blades' polar moment of inertia about the shaft, int m r^2 dx, kg.m2" declaredType="MomentOfInertia"/>
+    <Float64 name="inflow.lambda0" valueReference="217" causality="output" variability="continuous" initial="calculated" description="mean induced inflow ratio, by Omega R, + down through the disk, dimensionless"/>
+    <Float64 name="inflow.lambda1s" valueReference="218" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r sin psi harmonic (lateral), + more inflow at psi = 90 deg, dimensionless"/>
+    <Float64 name="inflow.lambda1c" valueReference="219" causality="output" variability="continuous" initial="calculated" description="induced inflow ratio, r cos psi harmonic (longitudinal), + more inflow at psi = 0 (aft), dimensionless"/>
+    <Float64 name="blade1.tip_flap" valueReference="220" causality="output" variability="continuous" initial="calculated" description="tip out-of-plane deflection, + up (w), blade frame, m" declaredType="Length"/>
+    <Float64 name="blade1.tip_lag" valueReference="221" causality="output" variability="continuous" initial="calculated" description="tip in-plane deflection, + lagging back (-v), blade frame, m" declaredType="Length"/>
+    <Float64 name="blade1.tip_twist" valueReference="222" causality="output" variability="continuous" initial="calculated" description="tip elastic twist, + nose up (phi), blade frame, rad" declaredType="Angle"/>
+    <Float64 name="azimuth" valueReference="223" causality="output" variability="continuous" initial="calculated" description="blade 1 azimuth psi in [0, 2 pi), 0 aft, + counter-clockwise seen from above, hub frame H, rad" declaredType="Angle"/>
     <Float64 name="trim.theta0" valueReference="300" causality="calculatedParameter" variability="fixed" initial="calculated" description="trimmed collective pitch at 0.75 R, + nose up, blade frame, rad" declaredType="Angle"/>
     <Float64 name="trim.theta1c" valueReference="301" causality="calculatedParameter" variability="fixed" initial="calculated" description="trimmed lateral cyclic pitch, the cos psi coefficient, rad" declaredType="Angle"/>
     <Float64 name="trim.theta1s" valueReference="302" causality="calculatedParameter" variability="fixed" initial="calculated" description="trimmed longitudinal cyclic pitch, the sin psi coefficient, rad" declaredType="Angle"/>
@@ -735,6 +746,12 @@
     <Output valueReference="215"/>
     <Output valueReference="216"/>
     <Output valueReference="217"/>
+    <Output valueReference="218"/>
+    <Output valueReference="219"/>
+    <Output valueReference="220"/>
+    <Output valueReference="221"/>
+    <Output valueReference="222"/>
+    <Output valueReference="223"/>
     <ContinuousStateDerivative valueReference="2000"/>
     <ContinuousStateDerivative valueReference="2001"/>
     <ContinuousStateDerivative valueReference="2002"/>
@@ -837,6 +854,12 @@
     <InitialUnknown valueReference="215"/>
     <InitialUnknown valueReference="216"/>
     <InitialUnknown valueReference="217"/>
+    <InitialUnknown valueReference="218"/>
+    <InitialUnknown valueReference="219"/>
+    <InitialUnknown valueReference="220"/>
+    <InitialUnknown valueReference="221"/>
+    <InitialUnknown valueReference="222"/>
+    <InitialUnknown valueReference="223"/>
     <InitialUnknown valueReference="300"/>
     <InitialUnknown valueReference="301"/>
     <InitialUnknown valueReference="302"/>

@@ -531,7 +531,10 @@ impl Instance {
             _ if (vr::FIRST_INPUT..vr::FIRST_INPUT + INPUTS.len() as u32).contains(&vr) => Ok(self.inputs[(vr - vr::FIRST_INPUT) as usize]),
             _ if (first_output..first_output + OUTPUTS.len() as u32).contains(&vr) => {
                 let channel = OUTPUTS[(vr - first_output) as usize];
-                channel.quantity.of_outputs(self.outputs()?, 0).ok_or_else(|| Problem::error(format!("`{}`: not an output of the marching rotor", channel.name)))
+                let mount = self.parameters.body_mount();
+                let outputs = self.outputs()?;
+                let value = channel.quantity.of_outputs(outputs, 0).or_else(|| channel.quantity.of_body(&mount.loads_at_cg(&outputs.hub)));
+                value.ok_or_else(|| Problem::error(format!("`{}`: not an output of the marching rotor", channel.name)))
             }
             _ if (vr::FIRST_TRIM..vr::FIRST_TRIM + TRIM_RESULTS.len() as u32).contains(&vr) => {
                 self.prepare_if_initializing()?;

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use flexrotor::aero::AeroModel;
 use flexrotor::case::Case;
 use flexrotor::names::FmuCoded;
+use flexrotor::rotor::mount::BodyMount;
 use flexrotor::section::SectionMethod;
 use flexrotor::sim::{InflowModel, SimOptions, SpeedControl, Start};
 
@@ -174,6 +175,15 @@ impl Parameters {
             case.blade.omega = omega;
         }
         Ok(case)
+    }
+
+    /// Where the rotor sits on the body, for the `body.*` loads.
+    pub fn body_mount(&self) -> BodyMount {
+        BodyMount {
+            shaft_tilt_forward: self.real_or_zero(vr::SHAFT_TILT_FORWARD),
+            shaft_tilt_lateral: self.real_or_zero(vr::SHAFT_TILT_LATERAL),
+            hub_position: vr::HUB_POSITION.map(|vr| self.real_or_zero(vr)),
+        }
     }
 
     /// The marching model's options.

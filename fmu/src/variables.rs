@@ -189,6 +189,12 @@ pub mod vr {
     pub const SPEED_CONTROL: u32 = 12;
     /// `drivetrain_inertia` (kg m^2).
     pub const DRIVETRAIN_INERTIA: u32 = 13;
+    /// `shaft_tilt_forward` (rad).
+    pub const SHAFT_TILT_FORWARD: u32 = 14;
+    /// `shaft_tilt_lateral` (rad).
+    pub const SHAFT_TILT_LATERAL: u32 = 15;
+    /// `hub_x`, `hub_y`, `hub_z` (m): 16, 17, 18.
+    pub const HUB_POSITION: [u32; 3] = [16, 17, 18];
     /// First input, `theta0`; the inputs follow in `RotorInputs::FIELDS` order, then the
     /// rotor speed's (`flexrotor::log::table::SPEED_INPUTS`).
     pub const FIRST_INPUT: u32 = 100;
@@ -218,7 +224,7 @@ const fn real(unit: &'static str, start: f64, min: f64, max: f64) -> Kind {
 }
 
 /// The parameters, set before initialization.
-pub static PARAMETERS: [Variable; 13] = [
+pub static PARAMETERS: [Variable; 18] = [
     parameter(
         "case",
         vr::CASE,
@@ -262,6 +268,16 @@ pub static PARAMETERS: [Variable; 13] = [
         real("kg.m2", 0.0, 0.0, 1e7),
         "The drivetrain's inertia about the shaft, the blades' not included (speed_control = drivetrain)",
     ),
+    parameter(
+        "shaft_tilt_forward",
+        vr::SHAFT_TILT_FORWARD,
+        real("rad", 0.0, -0.5, 0.5),
+        "The shaft's forward tilt from the body's -z axis, for the body.* loads (+ the shaft's top forward)",
+    ),
+    parameter("shaft_tilt_lateral", vr::SHAFT_TILT_LATERAL, real("rad", 0.0, -0.5, 0.5), "The shaft's tilt toward starboard, for the body.* loads"),
+    parameter("hub_x", vr::HUB_POSITION[0], real("m", 0.0, -100.0, 100.0), "The hub centre forward of the centre of gravity, body axes, for the body.* loads"),
+    parameter("hub_y", vr::HUB_POSITION[1], real("m", 0.0, -100.0, 100.0), "The hub centre starboard of the centre of gravity, body axes"),
+    parameter("hub_z", vr::HUB_POSITION[2], real("m", 0.0, -100.0, 100.0), "The hub centre below the centre of gravity, body axes (negative: above)"),
 ];
 
 /// The number of inputs: `RotorInputs::FIELDS` and the rotor speed's.

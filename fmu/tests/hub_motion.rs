@@ -102,3 +102,27 @@ fn the_drivetrain_answers_the_engine_torque() {
     let err = me.enter_initialization().and_then(|_| me.exit_initialization()).unwrap_err();
     assert!(err.message.contains("speed_control"), "{}", err.message);
 }
+
+/// The `body.*` outputs are the `hub.*` loads in body axes about the centre of gravity for the
+/// mounting parameters (`flexrotor::rotor::mount::BodyMount`).
+#[test]
+fn body_loads_are_the_hub_loads_moved_to_the_cg() {
+    let mut m = Instance::new(Interface::CoSimulation, None);
+    m.set_integer(vr::N_MODES, 2).unwrap();
+    let mount = flexrotor::rotor::mount::BodyMount { shaft_tilt_forward: 0.06, shaft_tilt_lateral: -0.02, hub_position: [0.3, -0.1, -1.9] };
+    m.set_real(vr::SHAFT_TILT_FORWARD, mount.shaft_tilt_forward).unwrap();
+    m.set_real(vr::SHAFT_TILT_LATERAL, mount.shaft_tilt_lateral).unwrap();
+    for (vr, x) in vr::HUB_POSITION.into_iter().zip(mount.hub_position) {
+        m.set_real(vr, x).unwrap();
+    }
+    m.set_real(vr_of("theta0"), 0.14).unwrap();
+    m.set_real(vr_of("airspeed"), 40.0).unwrap();
+    m.setup_experiment(0.0).unwrap();
+    m.enter_initialization().unwrap();
+    m.exit_initialization().unwrap();
+    let hub = hub_loads(&mut m, 10).pop().unwrap();
+    let hub = flexrotor::rotor::hub::HubLoads { force: [hub[0], hub[1], hub[2]].into(), moment: [hub[3], hub[4], hub[5]].into() };
+    let expected = mount.loads_at_cg(&hub).components();
+    let body: Vec<f64> = ["body.X", "body.Y", "body.Z", "body.L", "body.M", "body.N"].iter().map(|n| m.real(vr_of(n)).unwrap()).collect();
+    assert_eq!(body, expected);
+}

@@ -39,6 +39,9 @@ pub enum Group {
     /// A trim result: FMU `trim.<x>` (a calculated parameter), trim JSON and sweep column
     /// `trim.<x>`.
     Trim,
+    /// A hub load in the flight model's body axes about its centre of gravity: FMU
+    /// `body.<x>` ([`crate::rotor::mount::BodyMount`], the FMU's mounting parameters).
+    Body,
 }
 
 impl Group {
@@ -51,6 +54,7 @@ impl Group {
             Group::Inflow => "inflow.",
             Group::Blade => "blade1.",
             Group::Trim => "trim.",
+            Group::Body => "body.",
         }
     }
 
@@ -61,12 +65,12 @@ impl Group {
             Group::Hub => Some(super::TOPIC_HUB_LOADS),
             Group::Rotor | Group::Inflow => Some(super::TOPIC_ROTOR),
             Group::Blade => Some(super::TOPIC_BLADES),
-            Group::Trim => None,
+            Group::Trim | Group::Body => None,
         }
     }
 }
 
-/// A Cartesian axis of the hub frame H.
+/// A Cartesian axis of the hub frame H (or, for a body load, of the body axes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axis {
     /// x_H, aft.
@@ -103,6 +107,11 @@ pub enum Quantity {
     HubForce(Axis),
     /// Hub moment component ([`HubLoads::moment`]).
     HubMoment(Axis),
+    /// Force component in body axes at the centre of gravity
+    /// ([`crate::rotor::mount::BodyMount::loads_at_cg`]).
+    BodyForce(Axis),
+    /// Moment component in body axes about the centre of gravity.
+    BodyMoment(Axis),
     /// Thrust coefficient ([`RotorOutputs::ct`]).
     Ct,
     /// Shaft power ([`RotorOutputs::power`]).
@@ -159,6 +168,15 @@ impl Quantity {
         match self {
             Quantity::HubForce(axis) => Some(axis.of(&h.force)),
             Quantity::HubMoment(axis) => Some(axis.of(&h.moment)),
+            _ => None,
+        }
+    }
+
+    /// The value among the loads in body axes at the centre of gravity `b`, if a body load.
+    pub fn of_body(self, b: &HubLoads) -> Option<f64> {
+        match self {
+            Quantity::BodyForce(axis) => Some(axis.of(&b.force)),
+            Quantity::BodyMoment(axis) => Some(axis.of(&b.moment)),
             _ => None,
         }
     }
@@ -285,7 +303,7 @@ impl Channel {
         match self.group {
             Group::Blade => format!("blade[{blade}].{}", self.leaf()),
             Group::Hub | Group::Input => self.leaf().to_string(),
-            Group::Rotor | Group::Inflow | Group::Trim => self.name.to_string(),
+            Group::Rotor | Group::Inflow | Group::Trim | Group::Body => self.name.to_string(),
         }
     }
 
@@ -315,12 +333,13 @@ const fn channel(name: &'static str, group: Group, unit: Option<&'static str>, t
 
 const H: &str = "hub frame H";
 const BLADE: &str = "blade frame";
+const BODY: &str = "body axes (x forward, y starboard, z down), about the centre of gravity";
 const AZIMUTH_SIGN: &str = "0 aft, + counter-clockwise seen from above";
 
 /// Every channel: the marching model's inputs (in `RotorInputs::FIELDS` order), hub loads,
 /// rotor performance, inflow states (in the state's order), blade response, the rotor azimuth
 /// and the trim results.
-pub static CHANNELS: [Channel; 51] = [
+pub static CHANNELS: [Channel; 57] = [
     channel(RotorInputs::FIELDS[0], Group::Input, Some("rad"), ("collective pitch at 0.75 R", "+ nose up", BLADE), Quantity::Input(0), FMU_LOG),
     channel(RotorInputs::FIELDS[1], Group::Input, Some("rad"), ("lateral cyclic pitch, the cos psi coefficient", "", ""), Quantity::Input(1), FMU_LOG),
     channel(RotorInputs::FIELDS[2], Group::Input, Some("rad"), ("longitudinal cyclic pitch, the sin psi coefficient", "", ""), Quantity::Input(2), FMU_LOG),
@@ -375,6 +394,33 @@ pub static CHANNELS: [Channel; 51] = [
         ("hub moment about the shaft", "+ right-handed about +z_H: counter-clockwise seen from above", H),
         Quantity::HubMoment(Axis::Z),
         EVERY,
+    ),
+    channel("body.X", Group::Body, Some("N"), ("rotor force along the body's x at the c.g.", "+ forward", BODY), Quantity::BodyForce(Axis::X), FMU),
+    channel("body.Y", Group::Body, Some("N"), ("rotor force along the body's y at the c.g.", "+ starboard", BODY), Quantity::BodyForce(Axis::Y), FMU),
+    channel("body.Z", Group::Body, Some("N"), ("rotor force along the body's z at the c.g.", "+ down", BODY), Quantity::BodyForce(Axis::Z), FMU),
+    channel(
+        "body.L",
+        Group::Body,
+        Some("N.m"),
+        ("rotor rolling moment about the c.g.", "+ right-handed about the body's x: rolls the starboard side down", BODY),
+        Quantity::BodyMoment(Axis::X),
+        FMU,
+    ),
+    channel(
+        "body.M",
+        Group::Body,
+        Some("N.m"),
+        ("rotor pitching moment about the c.g.", "+ right-handed about the body's y: pitches the nose up", BODY),
+        Quantity::BodyMoment(Axis::Y),
+        FMU,
+    ),
+    channel(
+        "body.N",
+        Group::Body,
+        Some("N.m"),
+        ("rotor yawing moment about the c.g.", "+ right-handed about the body's z: yaws the nose to starboard", BODY),
+        Quantity::BodyMoment(Axis::Z),
+        FMU,
     ),
     channel("CT", Group::Rotor, None, ("thrust coefficient Fz / (rho pi R^2 (Omega R)^2)", "+ up", H), Quantity::Ct, FMU_LOG),
     channel("power", Group::Rotor, Some("W"), ("shaft power, torque Omega", "+ when the rotor absorbs power", ""), Quantity::Power, FMU_LOG),

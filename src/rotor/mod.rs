@@ -14,6 +14,7 @@ pub mod equations;
 pub mod hub;
 pub mod loads;
 mod modal_residual;
+pub mod mount;
 pub mod range;
 pub mod unsteady;
 
