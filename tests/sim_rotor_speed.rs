@@ -7,7 +7,7 @@
 use flexrotor::beam::assembly;
 use flexrotor::case::Case;
 use flexrotor::rotor::RotorModel;
-use flexrotor::sim::{InflowModel, Rotor, RotorInputs, RotorSpeed, SimError, SimOptions};
+use flexrotor::sim::{InflowModel, Rotor, RotorInputs, RotorOutputs, RotorSpeed, SimError, SimOptions};
 
 const MODES: usize = 5;
 /// Revolutions from rest before the mean loads are taken.
@@ -24,14 +24,18 @@ fn options() -> SimOptions {
 /// The mean hub loads `[Fx, Fy, Fz, Mx, My, Mz]` over `AVERAGED` revolutions after `revolutions`
 /// revolutions (of the reference speed, sampled every 5 deg of it).
 fn mean_loads(rotor: &mut Rotor, revolutions: usize) -> [f64; 6] {
+    mean_of(rotor, revolutions, |o| o.hub.components())
+}
+
+/// The mean of `f` of the outputs over `AVERAGED` revolutions after `revolutions` revolutions.
+fn mean_of(rotor: &mut Rotor, revolutions: usize, f: impl Fn(&RotorOutputs) -> [f64; 6]) -> [f64; 6] {
     let step = 5f64.to_radians() / rotor.omega();
     let samples = 72 * AVERAGED;
     rotor.advance(revolutions as f64 * 72.0 * step).unwrap();
     let mut sum = [0.0; 6];
     for _ in 0..samples {
         rotor.advance(step).unwrap();
-        let h = rotor.outputs().hub;
-        for (s, v) in sum.iter_mut().zip([h.force.x, h.force.y, h.force.z, h.moment.x, h.moment.y, h.moment.z]) {
+        for (s, v) in sum.iter_mut().zip(f(&rotor.outputs())) {
             *s += v / samples as f64;
         }
     }
@@ -122,10 +126,11 @@ fn the_hub_yaw_rate_adds_to_the_blades_speed_in_space() {
 }
 
 /// A steady acceleration of the hub adds the rotor's inertia force `-M a` to the mean hub force
-/// (the elastic accelerations of a periodic response average to zero over a revolution), up to
-/// the aerodynamic change it brings (the blades' coning and 1/rev lag in hover). Measured: 0.6%
-/// above `-M a` along the shaft and 2 to 3.4% below it in the plane, a deficit docs/sim.md lists
-/// as not yet explained; the bound is 5%.
+/// beyond its aerodynamic part: in a periodic response the elastic accelerations average to
+/// zero over a revolution, so the mean inertia force is the hub's. The aerodynamic part
+/// changes too, in the plane by some 3% of `M a` in hover: the axially stiff blades answer the
+/// in-plane load with a 1/rev lag motion that is not a steady offset of the rotor, and its
+/// section velocities flap the disk.
 #[test]
 fn a_hub_acceleration_adds_the_rotors_inertia_force() {
     let case = baseline();
@@ -138,11 +143,16 @@ fn a_hub_acceleration_adds_the_rotors_inertia_force() {
     let mut accelerating = still.clone();
     let (ax, ay, az) = (1.5, -1.0, 3.0);
     accelerating.set_inputs(&RotorInputs { ax_hub: ax, ay_hub: ay, az_hub: az, ..inputs }).unwrap();
-    let (a, b) = (mean_loads(&mut still, WAIT), mean_loads(&mut accelerating, WAIT));
+    let inertia = |o: &RotorOutputs| {
+        let (h, a) = (o.hub.components(), o.hub_aerodynamic.components());
+        std::array::from_fn(|k| h[k] - a[k])
+    };
+    let (a, b) = (mean_of(&mut still, WAIT, inertia), mean_of(&mut accelerating, WAIT, inertia));
+    let (total_still, total) = (mean_loads(&mut still, 0), mean_loads(&mut accelerating, 0));
     for (axis, k, accel) in [("x", 0, ax), ("y", 1, ay), ("z", 2, az)] {
-        let (change, inertia) = (b[k] - a[k], -mass * accel);
-        eprintln!("F{axis}: change {change:.4} N, -M a {inertia:.4} N");
-        assert!((change - inertia).abs() < 0.05 * inertia.abs(), "F{axis}: {change:.4} against {inertia:.4}");
+        let (change, expected) = (b[k] - a[k], -mass * accel);
+        eprintln!("F{axis}: inertia part {change:.4} N, -M a {expected:.4} N; the whole hub force {:.4} N", total[k] - total_still[k]);
+        assert!((change - expected).abs() < 1e-4 * expected.abs(), "F{axis}: {change:.4} against {expected:.4}");
     }
 }
 

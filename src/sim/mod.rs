@@ -223,6 +223,9 @@ pub struct RotorOutputs {
     /// Hub loads at the hub centre, fixed hub frame H (N, N m), by force summation of every
     /// blade's root loads.
     pub hub: HubLoads,
+    /// The aerodynamic part of [`Self::hub`]: the section airloads' share of the force
+    /// summation (the loads that drive the inflow), without the inertia.
+    pub hub_aerodynamic: HubLoads,
     /// Thrust coefficient `Fz / (rho pi R^2 (Omega R)^2)` at the reference rotor speed.
     pub ct: f64,
     /// Shaft power `torque * omega` (W).

@@ -117,9 +117,10 @@ impl Scratch {
 }
 
 /// What the derivatives give at one state besides the modal accelerations: the hub loads of
-/// all blades, if asked for, and the inflow rates (1/s).
+/// all blades, if asked for, their aerodynamic part, and the inflow rates (1/s).
 struct Evaluation {
     hub: Option<HubLoads>,
+    aerodynamic: HubLoads,
     inflow_rate: [f64; 3],
     /// The rate of the rotor speed (rad/s^2).
     speed_rate: f64,
@@ -380,9 +381,10 @@ impl Rotor {
     fn outputs_and_derivatives(&self, dx: &mut [f64], scratch: &mut Scratch) -> (RotorOutputs, bool) {
         let model = &self.model;
         let evaluated = self.evaluate_derivatives(self.time, &self.x, dx, scratch, true, SectionMode::Continuous);
-        let hub = match evaluated {
-            Ok(Some(hub)) => hub,
-            _ => HubLoads { force: Vector3::repeat(f64::NAN), moment: Vector3::repeat(f64::NAN) },
+        let not_evaluated = HubLoads { force: Vector3::repeat(f64::NAN), moment: Vector3::repeat(f64::NAN) };
+        let (hub, hub_aerodynamic) = match &evaluated {
+            Ok(Evaluation { hub: Some(hub), aerodynamic, .. }) => (*hub, *aerodynamic),
+            _ => (not_evaluated, not_evaluated),
         };
         let n = model.blade.mode_count();
         let psi = self.x[self.inflow_offset() + 3];
@@ -396,6 +398,7 @@ impl Rotor {
             torque,
             omega,
             polar_inertia: self.polar_inertia(),
+            hub_aerodynamic,
             hub,
             inflow: [inflow.lambda0, inflow.lambda1s, inflow.lambda1c],
             tip,
@@ -595,7 +598,7 @@ impl Rotor {
     }
 
     /// The state derivative and, if `with_hub`, the hub loads; or why the model cannot give them.
-    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64], scratch: &mut Scratch, with_hub: bool, mode: SectionMode) -> Result<Option<HubLoads>, SimError> {
+    fn evaluate_derivatives(&self, time: f64, x: &[f64], out: &mut [f64], scratch: &mut Scratch, with_hub: bool, mode: SectionMode) -> Result<Evaluation, SimError> {
         let e = self.evaluate(time, x, scratch, with_hub, mode).map_err(|reason| SimError::Evaluation { time, reason })?;
         let n = self.model.blade.mode_count();
         for (m, accel) in scratch.accelerations.chunks_exact(n).enumerate() {
@@ -611,7 +614,7 @@ impl Rotor {
         if let Some(k) = self.speed_index() {
             out[k] = e.speed_rate;
         }
-        Ok(e.hub)
+        Ok(e)
     }
 
     /// The section states at the end of a step of `h` seconds that reached `x` at time `time`
@@ -737,7 +740,7 @@ impl Rotor {
             None => prescribed_rate,
         };
         let inflow_rate = self.inflow_rate(&inflow, &aerodynamic)?;
-        Ok(Evaluation { hub: with_hub.then_some(hub), inflow_rate, speed_rate })
+        Ok(Evaluation { hub: with_hub.then_some(hub), aerodynamic, inflow_rate, speed_rate })
     }
 
     /// The drivetrain `(I_d + N J) dOmega/dt = Q_engine - Q_0`: the rate of the rotor speed
