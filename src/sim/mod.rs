@@ -2,9 +2,10 @@
 //! periodic response ([`crate::rotor::blade`]) as a first-order state-space model, each blade
 //! integrated on its own (no periodicity or identical-response assumption), three Pitt-Peters
 //! inflow states and the azimuth as states, advanced by explicit fourth-order Runge-Kutta with a
-//! fixed azimuth step. Inputs are the pitch controls, shaft tilts, airspeed and hub angular
-//! rates; outputs the fixed-frame hub loads by force summation at the blade roots, C_T, torque
-//! and power. Frames and signs: docs/conventions.md; equations, state vector and step: docs/sim.md.
+//! fixed azimuth step. Inputs are the pitch controls, shaft tilts, airspeed, the hub's
+//! velocity, angular rates and accelerations ([`RotorInputs`]) and the rotor speed or the
+//! engine torque ([`RotorSpeed`]); outputs the fixed-frame hub loads by force summation at the
+//! blade roots, their aerodynamic part, C_T, torque, power and the rotor speed. Frames and signs: docs/conventions.md; equations, state vector and step: docs/sim.md.
 
 pub mod inputs;
 mod rk4;
