@@ -247,7 +247,7 @@ impl Rotor {
 
     /// The rotor speed relative to the hub now (rad/s).
     pub fn rotor_speed(&self) -> f64 {
-        if self.x.is_empty() { self.model.omega() } else { self.speed_at(self.time, &self.x) }
+        self.speed_at(self.time, &self.x)
     }
 
     /// The rotor's polar moment of inertia about the shaft, its blades' `int m r^2 dx` (kg m^2;
@@ -536,10 +536,9 @@ impl Rotor {
 
     /// The rotor speed relative to the hub (rad/s) at time `time` and state `x`.
     fn speed_at(&self, time: f64, x: &[f64]) -> f64 {
-        match (self.speed, self.speed_index()) {
-            (_, Some(k)) => x[k],
-            (RotorSpeed::Prescribed { omega, omega_dot }, None) => omega + omega_dot * (time - self.speed_time),
-            (RotorSpeed::Engine { .. }, None) => self.model.omega(),
+        match self.speed {
+            RotorSpeed::Prescribed { omega, omega_dot } => omega + omega_dot * (time - self.speed_time),
+            RotorSpeed::Engine { .. } => x[self.speed_index().expect("an engine torque drives the drivetrain's state")],
         }
     }
 
@@ -684,8 +683,7 @@ impl Rotor {
             return Err(format!("the rotor speed {speed} rad/s left (0, 1.5 times the reference speed {omega} rad/s]"));
         }
         let (prescribed_rate, engine_torque) = match self.speed {
-            RotorSpeed::Prescribed { omega_dot, .. } if self.speed_index().is_none() => (omega_dot, None),
-            RotorSpeed::Prescribed { .. } => (0.0, None),
+            RotorSpeed::Prescribed { omega_dot, .. } => (omega_dot, None),
             RotorSpeed::Engine { torque } => (0.0, Some(torque)),
         };
         let hub_wanted = with_hub || engine_torque.is_some();
@@ -726,9 +724,7 @@ impl Rotor {
             let inputs = BladeInputs { op: &op, psi: psi_m, motion: self.motion(psi_m, speed, prescribed_rate) };
             blade.evaluate(&inputs, &state, &mut correction, Parts::ForcesAndRootLoads, outputs);
             outputs.generalized_forces(blade, forces);
-            for (i, a) in accel.iter_mut().enumerate() {
-                *a = -omega * omega * (0..n).map(|j| blade.modal_mass_inverse()[(i, j)] * forces[j]).sum::<f64>();
-            }
+            modal_accelerations(blade, forces, accel);
             aerodynamic = aerodynamic + hub::blade_contribution(&outputs.aerodynamic_root, psi_m, blade.beam.precone, blade.beam.hub_length);
             if hub_wanted {
                 let root = outputs.root + blade.acceleration_root_loads(&outputs.stations, &blade.modal_fields(accel));
@@ -790,6 +786,15 @@ impl Rotor {
     }
 }
 
+/// The modal accelerations (1/s^2) of the generalized forces `forces`
+/// ([`BladeOutputs::generalized_forces`]): `-Omega^2 (Phi^T M Phi)^-1 f`, into `out`.
+fn modal_accelerations(blade: &ModalBlade, forces: &[f64], out: &mut [f64]) {
+    let omega = blade.beam.omega;
+    for (i, a) in out.iter_mut().enumerate() {
+        *a = -omega * omega * forces.iter().enumerate().map(|(j, f)| blade.modal_mass_inverse()[(i, j)] * f).sum::<f64>();
+    }
+}
+
 /// One blade's response to a spin-up at its reference equilibrium, with the pitch at the
 /// reference, in still air: the difference of two evaluations of the blade equations, speeding
 /// up at 1 rad/s^2 and steady (the aerodynamic and elastic forces cancel; the inertia is
@@ -806,7 +811,8 @@ fn spin_up(blade: &ModalBlade) -> SpinUp {
         blade.evaluate(&BladeInputs { op: &op, psi: 0.0, motion }, &ModalState { eta: &zeros, eta_t: &zeros }, &mut |_, _, _| None, Parts::ForcesAndRootLoads, &mut out);
         let mut forces = vec![0.0; n];
         out.generalized_forces(blade, &mut forces);
-        let accel: Vec<f64> = (0..n).map(|i| -omega * omega * (0..n).map(|j| blade.modal_mass_inverse()[(i, j)] * forces[j]).sum::<f64>()).collect();
+        let mut accel = vec![0.0; n];
+        modal_accelerations(blade, &forces, &mut accel);
         let root = out.root + blade.acceleration_root_loads(&out.stations, &blade.modal_fields(&accel));
         (accel, -hub::blade_contribution(&root, 0.0, blade.beam.precone, blade.beam.hub_length).moment.z)
     };
